@@ -149,10 +149,28 @@ fn samples_are_unit_directions_inside_the_triangle() {
     assert!(worst.0 < 1e-6, "{worst:?}");
 }
 
+/// The vertices in the order Arvo's construction uses them, by the documented rule:
+/// when the unit end points of some side add up to less than 0.25 (a side longer than
+/// about 165.6°), the most nearly antipodal such side becomes `ac`, by a cyclic shift.
+fn arvo_order(t: &[D3; 3]) -> [D3; 3] {
+    let chord = |p: D3, q: D3| {
+        dot(
+            [0, 1, 2].map(|i| p[i] + q[i]),
+            [0, 1, 2].map(|i| p[i] + q[i]),
+        )
+        .sqrt()
+    };
+    let c = [chord(t[0], t[1]), chord(t[1], t[2]), chord(t[2], t[0])];
+    let most = (0..3).min_by(|&i, &j| c[i].total_cmp(&c[j])).unwrap();
+    // Side (0, 1) → (c, a): start at vertex 1; side (1, 2) → start at vertex 2.
+    let start = if c[most] < 0.25 { (most + 1) % 3 } else { 0 };
+    [0, 1, 2].map(|k| t[(k + start) % 3])
+}
+
 /// The f64 inverse of Arvo's construction: for a direction `w`, the area fraction of
 /// `(a, b, c')` and `|w - b|² / |c' - b|²`.
 fn invert64(t: &[D3; 3], w: D3) -> [f64; 2] {
-    let [a, b, c] = *t;
+    let [a, b, c] = arvo_order(t);
     let mut cp = norm(cross(cross(b, w), cross(a, c)));
     if dot(cp, [0, 1, 2].map(|i| a[i] + c[i])) < 0.0 {
         cp = cp.map(|x| -x);
@@ -602,5 +620,98 @@ fn slices_are_the_scalar_map() {
             input: 99,
             output: 100
         })
+    );
+}
+
+mod invariants;
+
+use invariants::spherical::{containment_bound, grid_scan};
+
+/// The three fuzz findings of issue 16 (in `fuzz/corpus/spherical/` too), vertices
+/// from small integers: a triangle within `1.8·10^-7` sr of a hemisphere whose `f32`
+/// determinant had the wrong sign (samples up to 0.94 rad outside), and two with a
+/// vertex nearly antipodal to another (sides of 170–176°, samples `3–5·10^-6` rad out).
+const FUZZ_FINDINGS: [[[f32; 3]; 3]; 3] = [
+    [
+        [33.0, 112.0, -4.0],
+        [-78.0, 48.0, 72.0],
+        [73.0, -73.0, -73.0],
+    ],
+    [
+        [-14.0, 0.0, -114.0],
+        [-32.0, -10.0, -114.0],
+        [9.0, 0.0, 28.0],
+    ],
+    [
+        [-73.0, -65.0, -73.0],
+        [64.0, 58.0, 72.0],
+        [95.0, 95.0, 95.0],
+    ],
+];
+
+#[test]
+fn fuzz_findings_are_inside_the_stated_bound_on_a_fine_grid() {
+    for v in FUZZ_FINDINGS {
+        let t = SphericalTriangle::new(v[0], v[1], v[2]).unwrap();
+        let worst = grid_scan(&t, 400);
+        println!(
+            "{v:?}: 2π - Ω = {:.2e}, bound {:.2e} rad, worst/bound {worst:.3}",
+            t.hemisphere_deficit(),
+            containment_bound(&t)
+        );
+    }
+}
+
+/// Triangles near a hemisphere (vertices lifted `eps` off one great circle, for `eps`
+/// from `10^-1` down to `10^-12`, across the fallback threshold) and with a side near
+/// π (a vertex `eps` from the antipode of another): every sample of a `96 × 96` grid
+/// and 9,216 Basu–Owen samples inside the stated bound.
+#[test]
+fn ill_conditioned_triangles_are_inside_the_stated_bound() {
+    let mut rng = Pcg32::from_seed(16);
+    let (mut worst, mut hemisphere_fallbacks) = (0.0f64, 0);
+    for k in 1..=24 {
+        let eps = 10f64.powf(-(k as f64) / 2.0);
+        for _ in 0..3 {
+            let t = triangle(&mut rng, 3, eps);
+            let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+            hemisphere_fallbacks += usize::from(tri.uses_hemisphere_fallback());
+            worst = worst.max(grid_scan(&tri, 96));
+            // A side near π: b within eps of -a.
+            let a = random_unit(&mut rng);
+            let c = random_unit(&mut rng);
+            let b = norm([0, 1, 2].map(|i| -a[i] + eps * c[i] + 0.3 * eps * cross(a, c)[i]));
+            let tri = SphericalTriangle::new(f(a), f(b), f(c)).unwrap();
+            worst = worst.max(grid_scan(&tri, 96));
+        }
+    }
+    // Exactly structured near-antipodes, below f32's spacing at 1 (the fuzzers found
+    // these through tiny components): b = (-1, t, t/2), with the third vertex generic
+    // or on the great circle z = 0.
+    let mut degenerate = 0;
+    for t in [
+        2f32.powi(-20),
+        2f32.powi(-27),
+        2f32.powi(-29),
+        2f32.powi(-31),
+        2f32.powi(-40),
+        1e-30,
+    ] {
+        for _ in 0..4 {
+            let c = f(random_unit(&mut rng));
+            for c in [c, [c[0], c[1], t * t]] {
+                let tri = SphericalTriangle::new([1.0, 0.0, 0.0], [-1.0, t, 0.5 * t], c).unwrap();
+                degenerate += usize::from(tri.is_degenerate());
+                worst = worst.max(grid_scan(&tri, 48));
+            }
+        }
+    }
+    println!(
+        "worst distance outside / stated bound: {worst:.3}; hemisphere fallbacks: {hemisphere_fallbacks}; degenerate: {degenerate}"
+    );
+    assert!(degenerate > 0, "the families reach the antipodal rule");
+    assert!(
+        hemisphere_fallbacks > 0,
+        "the families reach the hemisphere fallback"
     );
 }

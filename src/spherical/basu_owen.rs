@@ -1,8 +1,9 @@
 //! The low-discrepancy spherical sampler (described in the [module docs](super)).
 
 use super::SphericalTriangle;
+use super::vector::narrow;
 use crate::batch::{LengthMismatch, map_slice};
-use crate::sample_format::{sample_from_f32, sample_to_f32};
+use crate::sample_format::sample_from_f64;
 use crate::triangle::{basu_owen, low_distortion};
 
 impl SphericalTriangle {
@@ -10,17 +11,21 @@ impl SphericalTriangle {
     /// low-distortion square → Arvo (see the [module docs](crate::spherical)). Never NaN.
     #[must_use]
     pub fn sample_basu_owen(&self, u: u32) -> [f32; 3] {
+        // All 32 bits of the square point: u/2^32 is exact in f64.
         let square = low_distortion::invert(basu_owen::sample(u));
-        self.sample(square.map(sample_to_f32))
+        narrow(self.sample_f64(square.map(|x| f64::from(x) / 4_294_967_296.0)))
     }
 
     /// The inverse of [`sample_basu_owen`](Self::sample_basu_owen): the `u32` sample
-    /// whose cell contains the direction `w`, to the precision the `f32` square
-    /// coordinates allow (about 11 base-4 digits). Zero or non-finite `w` give
-    /// the sample of `[0, 0]` in the square.
+    /// whose cell contains the direction `w`, to the precision the `f32` direction
+    /// allows (see the module docs). Zero or non-finite `w` give the sample of `[0, 0]`
+    /// in the square.
     #[must_use]
     pub fn invert_basu_owen(&self, w: [f32; 3]) -> u32 {
-        let [u0, u1] = self.invert(w).map(sample_from_f32);
+        // ⌊u·2^32⌋ from ⌊u·2^64⌋: the high word.
+        let [u0, u1] = self
+            .invert_f64(w)
+            .map(|u| (sample_from_f64(u) >> 32) as u32);
         basu_owen::invert(low_distortion::sample([u0, u1]))
     }
 }

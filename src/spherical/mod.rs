@@ -10,11 +10,13 @@
 //! | [`SphericalTriangle::sample`] / [`invert`](SphericalTriangle::invert) / [`pdf`](SphericalTriangle::pdf) | Arvo's map `[f32; 2]` ↔ unit direction, density `1/Ω` |
 //! | [`SphericalTriangle::sample_basu_owen`] / [`invert_basu_owen`](SphericalTriangle::invert_basu_owen) | `u32` ↔ unit direction, equal-area Basu–Owen cells |
 //!
-//! # Arvo's map, written for `f32`
+//! # Arvo's map, computed in `f64`
 //!
 //! Arvo (1995) samples the sub-triangle `(a, b, c')` of area `u0·Ω`, with `c'` on the arc
 //! `a → c`, then the point along the arc `b → c'` with `1 - cos θ = u1·(1 - c'·b)`
-//! (pbrt-v4 `SampleSphericalTriangle`). Two changes keep it accurate in `f32`:
+//! (pbrt-v4 `SampleSphericalTriangle`). Inputs and results are `f32`; everything in
+//! between is `f64` (the vertices normalized again in `f64`), rounded to `f32` once at
+//! the end, so that rounding, not the construction, sets the accuracy. On top of that:
 //!
 //! - the arc length `b'` from `a` to `c'` comes from the area of a triangle with two
 //!   sides and their included angle, `tan(Ω'/2) = tan(b'/2)·tan(c/2)·sin α / (1 +
@@ -25,29 +27,76 @@
 //!   result is clamped to the side `[0, |ac|]`;
 //! - every cross product and every point is formed from *differences* of nearby unit
 //!   vectors (`a × (b - a)`, `c' = a + (cos b' - 1)·a + sin b'·t`), which keeps tiny
-//!   triangles accurate to a few `f32` units instead of losing digits to cancellation.
+//!   triangles accurate instead of losing digits to cancellation;
+//! - the sign of `a·(b×c)`, which says which side of the arcs the triangle is, is
+//!   computed *exactly* (an expansion sum of the exact products of the `f32`
+//!   coordinates): near a hemisphere it is far below any rounding error, and a wrong
+//!   sign samples the other hemisphere (issue 16: up to 0.94 rad outside);
+//! - Arvo's construction is ill-conditioned where the arc `ac` passes near `-b`. When a
+//!   side is longer than about 165.6° (its unit end points add up to less than 0.25),
+//!   the vertices are relabelled cyclically so that this side is `ac`; samples then
+//!   follow the relabelled construction (the orientation, the density and the cells
+//!   are unchanged; [`vertices`](SphericalTriangle::vertices) keeps the caller's order).
 //!
-//! # Fallback for tiny and degenerate triangles
+//! # Fallbacks
 //!
-//! When every side is shorter than [`PLANAR_FALLBACK_MAX_SIDE`] (chord length), and
-//! for degenerate triangles (`a·(b×c) = 0`), `sample` uses the small-triangle limit of
-//! the same construction on the planar triangle `abc`: `c' = (1 - u0)·a + u0·c`,
-//! `p = b + √u1·(c' - b)`, normalized. It is area-uniform on the planar triangle, so its
-//! solid-angle density varies across the triangle by less than `side²/2 < 5·10^-7`
-//! relative, and [`pdf`](SphericalTriangle::pdf) reports its exact density,
-//! `2·(a·(b×c))² / (N·w)³` with `N = (b - a)×(c - a)`. Because it is the limit of Arvo's
-//! map, the cell structure of [`sample_basu_owen`](SphericalTriangle::sample_basu_owen)
-//! carries over. The fallback is chosen by size, not by solid angle: a long sliver of
-//! tiny solid angle keeps Arvo's map, where the planar projection would not be uniform.
+//! - **Tiny and degenerate triangles.** When every side is shorter than
+//!   [`PLANAR_FALLBACK_MAX_SIDE`] (chord length), and when the three directions lie on
+//!   one great circle (`a·(b×c) = 0` exactly), `sample` uses the small-triangle limit of
+//!   the same construction on the planar triangle `abc`: `c' = (1 - u0)·a + u0·c`,
+//!   `p = b + √u1·(c' - b)`, normalized. It is area-uniform on the planar triangle, so
+//!   its solid-angle density varies across the triangle by less than `side²/2 < 5·10^-7`
+//!   relative, and [`pdf`](SphericalTriangle::pdf) reports its exact density,
+//!   `2·(a·(b×c))² / (N·w)³` with `N = (b - a)×(c - a)`. Because it is the limit of
+//!   Arvo's map, the cell structure of
+//!   [`sample_basu_owen`](SphericalTriangle::sample_basu_owen) carries over. The
+//!   fallback is chosen by size, not by solid angle: a long sliver of tiny solid angle
+//!   keeps Arvo's map, where the planar projection would not be uniform.
+//! - **Near a hemisphere.** pbrt-v4 switches to area sampling above 6.22 sr because its
+//!   `cos β'` can be NaN there. The formula above cannot, and in `f64` Arvo's map stays
+//!   accurate (uniform and inside, chi-square tested at `2π - 2·10^-3`) down to a
+//!   deficit `2π - Ω` of [`HEMISPHERE_FALLBACK_MAX_DEFICIT`] (`2^-26`). Below that the
+//!   triangle *is* a hemisphere to within its deficit, far below `f32`'s `6·10^-8` rad,
+//!   and `sample` samples that hemisphere (Archimedes: height `u1`, azimuth `2π·u0`),
+//!   with density `1/Ω`. [`hemisphere_deficit`](SphericalTriangle::hemisphere_deficit)
+//!   gives `2π - Ω` without cancellation.
+//! - **Antipodal vertices.** Two vertices antipodal to within [`ANTIPODAL_MAX_CHORD`]
+//!   (about `2^-30` rad, exactly antipodal ones included) leave the triangle undefined
+//!   at `f64` precision (which lune it is depends on lower digits). It is then
+//!   [degenerate](SphericalTriangle::is_degenerate): solid angle and density `0` (as
+//!   pbrt), samples on the path along the other two sides, inverse `[0, 0]`.
 //!
-//! # No fallback near a hemisphere
+//! # Accuracy: how far outside a sample can be
 //!
-//! pbrt-v4 switches to area sampling above 6.22 sr because its `cos β'` can be NaN
-//! there. The formula above cannot, so triangles up to a whole hemisphere keep Arvo's
-//! map: still uniform and inside (chi-square tested at `2π - 2·10^-3`). What degrades is
-//! conditioning, not correctness: the arc `ac` then passes close to `-b`, where all great
-//! circles from `b` meet, so neighbouring `f32` samples land up to `~10^-6/(2π - Ω)`
-//! radians apart and the inverse recovers `u0` only to about that accuracy.
+//! A sample is a unit `f32` direction (to `f32` rounding) that lies inside the triangle
+//! or within this many radians of it, with `s` the smallest `sin` of a side and
+//! `δ = 2π - Ω`:
+//!
+//! | construction | bound (rad) |
+//! |---|---|
+//! | Arvo's map | `2^-24 + 2^-46·(1/s + 2π/δ)` |
+//! | hemisphere fallback | `2^-24 + 2^-46 + 2δ` |
+//! | planar fallback | `2^-24 + 2^-46` |
+//!
+//! Where it comes from: the final rounding of the three coordinates to `f32` moves a
+//! unit vector by at most `√3·2^-25 < 2^-24`. The `f64` steps (a few dozen operations,
+//! each within `2^-53` relative) are amplified only where the construction is
+//! ill-conditioned: the great circle of a side is found from its end points to
+//! `2^-53/s`, and near a hemisphere `c'` sits within about `δ` of `-b`, so the direction
+//! of the arc `b → c'` is known to `2^-53/δ`; `2^-46 = 128·2^-53` covers the operation
+//! count. The hemisphere fallback adds the slivers by which a triangle of deficit `δ`
+//! differs from its hemisphere (each side's plane is within `δ` of the plane through
+//! the vertices). The planar fallback samples the cone over the planar triangle, which
+//! *is* the spherical triangle. For ordinary triangles the bound is `2^-24 + 2^-46·(1/s
+//! + 2π/δ) ≈ 6·10^-8` rad; it exceeds `10^-6` only for a side within `10^-8` of `π` or a
+//! deficit below `10^-7` (which the hemisphere fallback takes from `1.5·10^-8`).
+//!
+//! Tested (`tests/invariants/spherical.rs`, run by the property tests and by the fuzz
+//! target `spherical` on every input): every sample of a grid of `u` and of the first
+//! Basu–Owen samples lies within exactly this bound, for arbitrary `f32` vertices, with
+//! the orientation taken from exact rational arithmetic; `tests/spherical_mapping.rs`
+//! scans the fuzz findings on a 400 × 400 grid and near-hemisphere and near-antipodal
+//! families down to `δ = 10^-12`.
 //!
 //! # The low-discrepancy sampler
 //!
@@ -64,33 +113,53 @@
 //! **Not preserved:** cell shapes (the cells are curved quadrilaterals and triangles,
 //! not spherical sub-triangles; the low-distortion fold keeps them compact), the
 //! centroid (points sit at the image of the planar centroid, not the spherical one),
-//! and exactness: the square coordinates are rounded down to `f32` (`2^-24`), so the
-//! inverse is exact only to the level the `f32` path resolves (measured: at least 11 of
-//! the 16 base-4 digits, typically all, for solid angles 0.1–6 sr; fewer for slivers
-//! and near-hemisphere triangles, where the inverse is ill-conditioned, see below). In
-//! the planar fallback the cells are equal in area on the planar triangle, equal in
-//! solid angle to `5·10^-7` relative.
+//! and exactness: the square point enters Arvo's map with all 32 bits (in `f64`), but
+//! the direction comes out as `f32`, so the inverse recovers the cell only to the level
+//! an `f32` direction resolves (about 11 of the 16 base-4 digits for solid angles
+//! 0.1–6 sr; fewer for slivers and near-hemisphere triangles, where the inverse is
+//! ill-conditioned). In the planar fallback the cells are equal in area on the planar
+//! triangle, equal in solid angle to `5·10^-7` relative.
 //!
 //! # Accuracy and edge cases
 //!
-//! Results are unit vectors (to `f32` rounding) in the closed triangle up to rounding:
-//! the tests measure how far outside a direction can be (see the README). Samples are
-//! clamped into `[0, 1)` (NaN to 0). Vertices must be finite and non-zero
+//! Results are unit vectors (to `f32` rounding) in the closed triangle within the bound
+//! above. Samples are clamped into `[0, 1)` (NaN to 0). Vertices must be finite and non-zero
 //! ([`SphericalTriangleError`]); they need not be unit length. Two antipodal or
 //! coincident vertices give a degenerate triangle: solid angle 0, density 0 (as pbrt),
-//! and samples on the arc or point it collapses to. A spherical triangle is always the
+//! and samples on the arc or point it collapses to (antipodal to within
+//! [`ANTIPODAL_MAX_CHORD`] counts as antipodal). A spherical triangle is always the
 //! smaller one, inside a hemisphere.
 
 mod arvo;
 mod basu_owen;
+mod hemisphere;
+mod orientation;
 mod vector;
 
-use vector::{V3, cross, dot, length, normalize, sub, tangent_towards};
+use vector::{V3, cross, dot, length, narrow, normalize, sub, tangent_towards, widen};
 
 /// When every side (as a chord of the unit sphere) is shorter than this,
 /// [`SphericalTriangle::sample`] uses the planar small-triangle limit of Arvo's map (see
 /// the [module docs](self)).
 pub const PLANAR_FALLBACK_MAX_SIDE: f32 = 1e-3;
+
+/// When the solid angle is within this of `2π` (steradians), [`SphericalTriangle::sample`]
+/// samples the hemisphere the triangle fills instead of running Arvo's map, whose
+/// `f64` evaluation loses accuracy as `2^-53/(2π - Ω)` there (see the [module
+/// docs](self)). `2^-26 ≈ 1.5·10^-8`: at that deficit both errors are about `10^-8` rad.
+pub const HEMISPHERE_FALLBACK_MAX_DEFICIT: f64 = 1.0 / 67_108_864.0;
+
+/// Two vertices whose unit vectors add up to less than this (in `f64`), that is,
+/// antipodal to within about `2^-30` rad, make a degenerate triangle: which of the
+/// lunes between them the triangle is, and its solid angle, depend on digits below
+/// `f64`'s resolution. [`SphericalTriangle::sample`] then returns points on the two
+/// other sides (the path from one of them through the third vertex to the other),
+/// which lie in the triangle whichever lune it is.
+pub const ANTIPODAL_MAX_CHORD: f64 = 1.0 / 1_073_741_824.0;
+
+/// A side whose unit end points add up to less than this (a side longer than about
+/// 165.6°) is made the side `ac` of Arvo's construction (module docs).
+const NEAR_ANTIPODAL_CHORD: f64 = 0.25;
 
 /// The largest `f32` below `2π` (the `f32` nearest `2π`, `TAU`, is above it).
 const TWO_PI_BELOW: f32 = core::f32::consts::TAU.next_down();
@@ -116,29 +185,53 @@ impl core::fmt::Display for SphericalTriangleError {
 
 impl core::error::Error for SphericalTriangleError {}
 
+/// Which construction [`SphericalTriangle::sample`] runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+enum Method {
+    /// Arvo's map, in `f64`.
+    Arvo,
+    /// The planar small-triangle limit (tiny or degenerate triangles).
+    Planar,
+    /// The hemisphere the triangle fills to within [`HEMISPHERE_FALLBACK_MAX_DEFICIT`].
+    Hemisphere,
+    /// Vertices `i` and `j` antipodal to within [`ANTIPODAL_MAX_CHORD`]: degenerate,
+    /// sampled on the path `i → k → j` along the other two sides.
+    Antipodal(u8, u8, u8),
+}
+
 /// The spherical triangle spanned by three directions, with what sampling needs
-/// precomputed.
+/// precomputed (in `f64`, from the `f32` unit vertices, which define the triangle).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct SphericalTriangle {
+    /// The unit vertices as `f32`; `a`, `b`, `c` are the same directions normalized
+    /// again in `f64`, possibly relabelled cyclically (see `new`).
+    vertices: [[f32; 3]; 3],
     a: V3,
     b: V3,
     c: V3,
-    /// Solid angle Ω (Van Oosterom–Strackee).
-    area: f32,
+    /// Solid angle Ω (Van Oosterom–Strackee), and `2π - Ω` computed without cancellation.
+    area: f64,
+    deficit: f64,
     /// The angle at vertex `a`.
-    alpha: f32,
+    alpha: f64,
     /// `1 + a·b` and `|a × b|`: `tan(c/2)` as a ratio, for the arc length `b'`.
-    one_plus_ab: f32,
-    sin_ab: f32,
-    /// The side `|ac|` (radians) and the unit tangent at `a` towards `c`.
-    side_ac: f32,
-    sin_ac: f32,
+    one_plus_ab: f64,
+    sin_ab: f64,
+    /// The side `|ac|` (radians), `sin |ac|`, `cos |ac|` and the unit tangent at `a`
+    /// towards `c`.
+    side_ac: f64,
+    sin_ac: f64,
+    cos_ac: f64,
     t_ac: V3,
-    /// `a·(b×c)` and `N = (b - a)×(c - a)`, for the planar fallback's density.
-    det: f32,
+    /// `a·(b×c)` in `f64`, and its sign computed exactly (`±1`, or `0` for three
+    /// directions on one great circle): the `f64` value's sign is wrong when `|a·(b×c)|`
+    /// is below its rounding error, and a wrong sign is the other hemisphere.
+    det: f64,
+    orientation: f64,
     normal: V3,
-    planar: bool,
+    method: Method,
 }
 
 /// The solid angle of the spherical triangle spanned by `a`, `b`, `c` (any non-zero
@@ -146,11 +239,14 @@ pub struct SphericalTriangle {
 /// zero or not finite.
 #[must_use]
 pub fn solid_angle(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> Option<f32> {
-    SphericalTriangle::new(a, b, c).ok().map(|t| t.area)
+    SphericalTriangle::new(a, b, c)
+        .ok()
+        .map(|t| t.solid_angle())
 }
 
 impl SphericalTriangle {
-    /// The spherical triangle spanned by the directions `a`, `b`, `c` (normalized here).
+    /// The spherical triangle spanned by the directions `a`, `b`, `c` (normalized here,
+    /// and rounded to `f32`: [`vertices`](Self::vertices) are the triangle sampled).
     ///
     /// # Errors
     /// [`SphericalTriangleError::NonFinite`] when a coordinate is NaN or infinite,
@@ -160,66 +256,151 @@ impl SphericalTriangle {
         if !a.iter().chain(&b).chain(&c).all(|x| x.is_finite()) {
             return Err(SphericalTriangleError::NonFinite);
         }
-        let unit = |v| normalize(v).ok_or(SphericalTriangleError::ZeroLength);
-        let (a, b, c) = (unit(a)?, unit(b)?, unit(c)?);
+        // In f64 no f32 input overflows or underflows when squared.
+        let unit = |v| {
+            normalize(widen(v))
+                .map(narrow)
+                .ok_or(SphericalTriangleError::ZeroLength)
+        };
+        let vertices = [unit(a)?, unit(b)?, unit(c)?];
+        // Unit to f64 precision, for the antipode test (|v + w| = 2·cos(|vw|/2)).
+        let hat = vertices.map(|v| normalize(widen(v)).unwrap_or([0.0; 3]));
+        let chord = |i: usize, j: usize| length(vector::add(hat[i], hat[j]));
+        // Arvo's construction is ill-conditioned where the arc a → c passes near -b. A
+        // side near π is made the side ac (a cyclic relabelling keeps the orientation),
+        // so that the third vertex, b, is not near the antipode of either end.
+        let (chords, rotation) = {
+            let c = [chord(0, 1), chord(1, 2), chord(2, 0)];
+            let most = if c[0] <= c[1] && c[0] <= c[2] {
+                0
+            } else if c[1] <= c[2] {
+                1
+            } else {
+                2
+            };
+            // Pair (0, 1) becomes (c, a): a = v1, b = v2, c = v0; pair (1, 2): a = v2.
+            let rotation = if c[most] < NEAR_ANTIPODAL_CHORD {
+                (most + 1) % 3
+            } else {
+                0
+            };
+            (c, rotation)
+        };
+        // The formulas below assume unit vectors: the f32 vertices are unit only to
+        // about 2^-24, which would put samples that far past the far side.
+        let [a, b, c] = [0, 1, 2].map(|k| hat[(k + rotation) % 3]);
+        // Two vertices antipodal to within f64 precision: degenerate (see the docs of
+        // ANTIPODAL_MAX_CHORD); the path for the samples in the relabelled order.
+        let antipodal = chords
+            .iter()
+            .position(|&x| x < ANTIPODAL_MAX_CHORD)
+            .map(|pair| {
+                let (i, j) = (pair, (pair + 1) % 3);
+                let k = 3 - i - j;
+                let relabel = |v: usize| ((v + 3 - rotation) % 3) as u8;
+                (relabel(i), relabel(j), relabel(k))
+            });
         let (ab, ac) = (sub(b, a), sub(c, a));
         // a·(b×c) = a·((b - a)×(c - a)): the differences keep small triangles accurate.
+        // Its magnitude in f64, its sign exact: a wrong sign is the other hemisphere.
         let normal = cross(ab, ac);
+        let sign = orientation::orientation(vertices[0], vertices[1], vertices[2]);
         let det = dot(a, normal);
         let denom = 1.0 + dot(a, b) + dot(b, c) + dot(c, a);
         // Van Oosterom–Strackee. With det = 0 (the three directions on one great circle)
         // atan2(0, denom) is π when denom < 0, a "hemisphere" that the arcs do not bound
         // (either half would do): such a triangle is degenerate, with zero solid angle.
-        // Otherwise Ω < 2π, but 2·atan2 can round up to the f32 nearest 2π (above it):
-        // keep the largest f32 below 2π instead, so `solid_angle` stays in [0, 2π).
-        let area = if det == 0.0 {
-            0.0
+        let (area, deficit) = if sign == 0.0 || antipodal.is_some() {
+            (0.0, core::f64::consts::TAU)
         } else {
-            (2.0 * libm::atan2f(det.abs(), denom)).min(TWO_PI_BELOW)
+            // 2π - 2·atan2(y, x) = 2·atan2(y, -x) for y > 0: no cancellation near 2π.
+            let y = det.abs();
+            (2.0 * libm::atan2(y, denom), 2.0 * libm::atan2(y, -denom))
         };
         // α = angle between a×b and a×c; |(a×b)×(a×c)| = |a·(b×c)|.
         let (n_ab, n_ac) = (cross(a, ab), cross(a, ac));
-        let alpha = libm::atan2f(det.abs(), dot(n_ab, n_ac));
+        let alpha = libm::atan2(det.abs(), dot(n_ab, n_ac));
         let sin_ab = length(n_ab);
         let one_plus_ab = 0.5 * dot(vector::add(a, b), vector::add(a, b));
         let sin_ac = length(n_ac);
-        let side_ac = libm::atan2f(sin_ac, dot(a, c));
+        let cos_ac = dot(a, c);
+        let side_ac = libm::atan2(sin_ac, cos_ac);
         let t_ac = tangent_towards(a, c).unwrap_or([0.0; 3]);
         let longest = length(ab).max(length(ac)).max(length(sub(c, b)));
-        let planar = longest < PLANAR_FALLBACK_MAX_SIDE || det == 0.0 || t_ac == [0.0; 3];
+        let method = if let Some((i, j, k)) = antipodal {
+            Method::Antipodal(i, j, k)
+        } else if longest < f64::from(PLANAR_FALLBACK_MAX_SIDE) || sign == 0.0 || t_ac == [0.0; 3] {
+            Method::Planar
+        } else if deficit < HEMISPHERE_FALLBACK_MAX_DEFICIT {
+            Method::Hemisphere
+        } else {
+            Method::Arvo
+        };
         Ok(Self {
+            vertices,
             a,
             b,
             c,
             area,
+            deficit,
             alpha,
             one_plus_ab,
             sin_ab,
             side_ac,
             sin_ac,
+            cos_ac,
             t_ac,
             det,
+            orientation: sign,
             normal,
-            planar,
+            method,
         })
     }
 
     /// The unit vertices `[a, b, c]`.
     #[must_use]
     pub const fn vertices(&self) -> [[f32; 3]; 3] {
-        [self.a, self.b, self.c]
+        self.vertices
     }
 
-    /// The solid angle (steradians, Van Oosterom–Strackee), in `[0, 2π)`.
+    /// The solid angle (steradians, Van Oosterom–Strackee, computed in `f64`), rounded
+    /// to `f32` and kept in `[0, 2π)`.
     #[must_use]
-    pub const fn solid_angle(&self) -> f32 {
-        self.area
+    #[allow(clippy::cast_possible_truncation)] // rounding to f32 is the point
+    pub fn solid_angle(&self) -> f32 {
+        // The f32 nearest a solid angle just below 2π can be TAU, which is above 2π.
+        (self.area as f32).min(TWO_PI_BELOW)
+    }
+
+    /// `2π - Ω` in `f64`, computed without cancellation (`2·atan2(|a·(b×c)|, -d)` with
+    /// `d = 1 + a·b + b·c + c·a`): how close the triangle is to a hemisphere. `2π` for a
+    /// degenerate triangle.
+    #[must_use]
+    pub const fn hemisphere_deficit(&self) -> f64 {
+        self.deficit
     }
 
     /// Whether [`sample`](Self::sample) uses the planar fallback (every side shorter
     /// than [`PLANAR_FALLBACK_MAX_SIDE`], or degenerate) instead of Arvo's map.
     #[must_use]
     pub const fn uses_planar_fallback(&self) -> bool {
-        self.planar
+        matches!(self.method, Method::Planar)
+    }
+
+    /// Whether the triangle is degenerate: its directions lie on one great circle
+    /// (`a·(b×c) = 0` exactly), or two of them are antipodal to within
+    /// [`ANTIPODAL_MAX_CHORD`]. Its solid angle and density are then `0`, and samples
+    /// lie on its sides.
+    #[must_use]
+    pub const fn is_degenerate(&self) -> bool {
+        self.orientation == 0.0 || matches!(self.method, Method::Antipodal(..))
+    }
+
+    /// Whether [`sample`](Self::sample) samples the hemisphere the triangle fills
+    /// ([`hemisphere_deficit`](Self::hemisphere_deficit) below
+    /// [`HEMISPHERE_FALLBACK_MAX_DEFICIT`]) instead of Arvo's map.
+    #[must_use]
+    pub const fn uses_hemisphere_fallback(&self) -> bool {
+        matches!(self.method, Method::Hemisphere)
     }
 }

@@ -1,6 +1,20 @@
-//! The few `f32` 3-vector operations the spherical code needs.
+//! The few `f64` 3-vector operations the spherical code computes with. Vertices and
+//! samples arrive as `f32`, whose conversion to `f64` is exact; working in `f64`
+//! leaves the final rounding to `f32` as the dominant error (see the module docs).
 
-pub(crate) type V3 = [f32; 3];
+pub(crate) type V3 = [f64; 3];
+
+#[inline]
+pub(crate) fn widen(a: [f32; 3]) -> V3 {
+    a.map(f64::from)
+}
+
+/// Each component rounded to nearest `f32`.
+#[inline]
+#[allow(clippy::cast_possible_truncation)] // rounding to f32 is the point
+pub(crate) fn narrow(a: V3) -> [f32; 3] {
+    a.map(|x| x as f32)
+}
 
 #[inline]
 pub(crate) fn sub(a: V3, b: V3) -> V3 {
@@ -13,12 +27,12 @@ pub(crate) fn add(a: V3, b: V3) -> V3 {
 }
 
 #[inline]
-pub(crate) fn scale(a: V3, s: f32) -> V3 {
+pub(crate) fn scale(a: V3, s: f64) -> V3 {
     [a[0] * s, a[1] * s, a[2] * s]
 }
 
 #[inline]
-pub(crate) fn dot(a: V3, b: V3) -> f32 {
+pub(crate) fn dot(a: V3, b: V3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
@@ -32,8 +46,8 @@ pub(crate) fn cross(a: V3, b: V3) -> V3 {
 }
 
 #[inline]
-pub(crate) fn length(a: V3) -> f32 {
-    libm::sqrtf(dot(a, a))
+pub(crate) fn length(a: V3) -> f64 {
+    libm::sqrt(dot(a, a))
 }
 
 /// `a / |a|`, or `None` when `a` is zero or not finite. The vector is first divided by

@@ -1,7 +1,9 @@
 //! `trisample::spherical`: spherical triangles from arbitrary directions.
 
 use super::slices;
-use trisample::spherical::{SphericalTriangle, SphericalTriangleError, solid_angle};
+use trisample::spherical::{
+    ANTIPODAL_MAX_CHORD, SphericalTriangle, SphericalTriangleError, solid_angle,
+};
 
 type D3 = [f64; 3];
 
@@ -26,10 +28,43 @@ fn unit(v: D3) -> D3 {
     v.map(|x| x / l)
 }
 
+/// A unit `f32` direction without NaN, within `10^-6` of unit length.
+fn assert_unit(w: [f32; 3], what: &str) {
+    assert!(w.iter().all(|x| x.is_finite()), "{what}: {w:?}");
+    let l = dot(d(w), d(w)).sqrt();
+    assert!((l - 1.0).abs() < 1e-6, "{what}: |w| = {l}");
+}
+
+/// The sign of `a·(b×c)` for `f32` vertices in exact rational arithmetic (every `f32`
+/// is an integer multiple of `2^-149`), independent of the library's expansion sum.
+pub fn exact_orientation(v: [[f32; 3]; 3]) -> i32 {
+    use num_bigint::BigInt;
+    let int = |x: f32| -> BigInt {
+        // x = m·2^e exactly; as an integer multiple of 2^-149: m·2^(e + 149).
+        let bits = x.to_bits();
+        let (sign, exp, frac) = (bits >> 31, ((bits >> 23) & 0xff) as i32, bits & 0x7f_ffff);
+        let (m, e) = if exp == 0 {
+            (frac, -149)
+        } else {
+            (frac | 0x80_0000, exp - 150)
+        };
+        let n = BigInt::from(m) << ((e + 149) as usize);
+        if sign == 1 { -n } else { n }
+    };
+    let [a, b, c] = v.map(|p| p.map(int));
+    let det = &a[0] * (&b[1] * &c[2] - &b[2] * &c[1])
+        + &a[1] * (&b[2] * &c[0] - &b[0] * &c[2])
+        + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
+    match det.sign() {
+        num_bigint::Sign::Minus => -1,
+        num_bigint::Sign::NoSign => 0,
+        num_bigint::Sign::Plus => 1,
+    }
+}
+
 /// How far (radians, to first order) `w` lies on the wrong side of an edge's great
-/// circle, in `f64`; 0 inside.
-fn outside(t: [D3; 3], w: D3) -> f64 {
-    let s = dot(t[0], cross(t[1], t[2])).signum();
+/// circle, for the triangle of orientation `s` (its exact sign); 0 inside.
+pub fn outside_oriented(t: [D3; 3], s: f64, w: D3) -> f64 {
     [(0, 1), (1, 2), (2, 0)]
         .iter()
         .fold(0.0f64, |worst, &(i, j)| {
@@ -43,21 +78,103 @@ fn outside(t: [D3; 3], w: D3) -> f64 {
         })
 }
 
-/// A unit `f32` direction without NaN, within `10^-6` of unit length.
-fn assert_unit(w: [f32; 3], what: &str) {
-    assert!(w.iter().all(|x| x.is_finite()), "{what}: {w:?}");
-    let l = dot(d(w), d(w)).sqrt();
-    assert!((l - 1.0).abs() < 1e-6, "{what}: |w| = {l}");
+/// Whether the triangle is degenerate, checking the library's claim against the
+/// documented rule: exactly on one great circle, or two unit vertices adding up to less
+/// than `ANTIPODAL_MAX_CHORD` (recomputed here in `f64`, with a factor 2 of slack for
+/// the rounding of the two computations).
+pub fn degenerate(t: &SphericalTriangle, sign: i32) -> bool {
+    let td = t.vertices().map(|p| unit(d(p)));
+    let chord = [(0, 1), (1, 2), (2, 0)].iter().fold(2.0f64, |m, &(i, j)| {
+        let s = [0, 1, 2].map(|k| td[i][k] + td[j][k]);
+        m.min(dot(s, s).sqrt())
+    });
+    let allowed = sign == 0 || chord < 2.0 * ANTIPODAL_MAX_CHORD;
+    let required = sign == 0 || chord < 0.5 * ANTIPODAL_MAX_CHORD;
+    let claimed = t.is_degenerate();
+    assert!(
+        !claimed || allowed,
+        "degenerate without cause: {:?}",
+        t.vertices()
+    );
+    assert!(claimed || !required, "not degenerate: {:?}", t.vertices());
+    if claimed {
+        assert_eq!(t.solid_angle(), 0.0);
+    }
+    claimed
+}
+
+/// The containment bound the module docs of `trisample::spherical` state, restated from
+/// the triangle's geometry in `f64`: with `s` the smallest `sin` of a side and `δ = 2π -
+/// Ω`, every sample lies within
+/// - `2^-24 + 2^-46·(1/s + 2π/δ)` rad of the triangle for Arvo's map,
+/// - `2^-24 + 2^-46 + 2δ` for the hemisphere fallback,
+/// - `2^-24 + 2^-46` for the planar fallback.
+pub fn containment_bound(t: &SphericalTriangle) -> f64 {
+    let td = t.vertices().map(|p| unit(d(p)));
+    let s = [(0, 1), (1, 2), (2, 0)].iter().fold(1.0f64, |m, &(i, j)| {
+        let n = cross(td[i], td[j]);
+        m.min(dot(n, n).sqrt())
+    });
+    let det = dot(td[0], cross(td[1], td[2])).abs();
+    let denom = 1.0 + dot(td[0], td[1]) + dot(td[1], td[2]) + dot(td[2], td[0]);
+    let deficit = 2.0 * det.atan2(-denom);
+    let (round, f64_error) = (2f64.powi(-24), 2f64.powi(-46));
+    if t.uses_planar_fallback() {
+        round + f64_error
+    } else if t.uses_hemisphere_fallback() {
+        round + f64_error + 2.0 * deficit
+    } else {
+        round + f64_error * (1.0 / s + core::f64::consts::TAU / deficit)
+    }
+}
+
+/// Every sample on a `k × k` grid of `u` (cell centres, and the corners `0` and
+/// `1 - 2^-24`) and the first `k²` Basu–Owen samples of base-4 van der Corput: unit
+/// directions inside [`containment_bound`] (for a triangle of non-zero exact
+/// orientation). Returns the largest ratio of distance outside to the bound.
+pub fn grid_scan(t: &SphericalTriangle, k: u32) -> f64 {
+    let sign = exact_orientation(t.vertices());
+    if degenerate(t, sign) {
+        return 0.0;
+    }
+    let td = t.vertices().map(|p| unit(d(p)));
+    let bound = containment_bound(t);
+    let mut worst = 0.0f64;
+    let mut check = |x: [f32; 3], what: &dyn core::fmt::Debug| {
+        assert_unit(x, "sample");
+        let o = outside_oriented(td, f64::from(sign), unit(d(x)));
+        assert!(
+            o <= bound,
+            "{x:?} ({what:?}) is {o:e} rad outside {:?}, bound {bound:e}",
+            t.vertices()
+        );
+        worst = worst.max(o / bound);
+    };
+    let top = 1.0f32.next_down();
+    let grid = (0..k)
+        .map(|i| (i as f32 + 0.5) / k as f32)
+        .chain([0.0, top]);
+    for u0 in grid.clone() {
+        for u1 in grid.clone() {
+            check(t.sample([u0, u1]), &[u0, u1]);
+        }
+    }
+    for i in 0..k * k {
+        // Base-4 van der Corput: the digits of i, reversed.
+        let r = i.reverse_bits();
+        let s = (r >> 1) & 0x5555_5555 | (r << 1) & 0xaaaa_aaaa;
+        check(t.sample_basu_owen(s), &s);
+    }
+    worst
 }
 
 /// `SphericalTriangle::new` on any bit patterns: `NonFinite` exactly when a coordinate
 /// is NaN or infinite, else `ZeroLength` exactly when a vertex is zero; otherwise unit
 /// vertices, a solid angle in `[0, 2π)` equal to `solid_angle`, and for any samples and
-/// directions: unit directions, never NaN, inside the triangle within
-/// `5·10^-7 + 2·10^-7 / min(sin side)` rad where it is well defined in `f32`
-/// (Ω > 10^-6, no two vertices within 2.6° of antipodal), inverses
-/// in `[0, 1)²`, a finite non-negative density (`1/Ω` for Arvo's map, at most
-/// `f32::MAX`).
+/// directions: unit directions, never NaN, inside the triangle within the stated
+/// [`containment_bound`] (checked on the given samples and on a [`grid_scan`]), inverses
+/// in `[0, 1)²`, a finite non-negative density (`1/Ω` for Arvo's map and the
+/// hemisphere fallback, at most `f32::MAX`).
 pub fn triangle(v: [[u32; 3]; 3], u: [u32; 2], s: u32, w: [u32; 3]) {
     let [a, b, c] = v.map(|p| p.map(f32::from_bits));
     let result = SphericalTriangle::new(a, b, c);
@@ -80,35 +197,25 @@ pub fn triangle(v: [[u32; 3]; 3], u: [u32; 2], s: u32, w: [u32; 3]) {
     );
     assert_eq!(solid_angle(a, b, c), Some(omega));
     let td = vertices.map(|p| unit(d(p)));
-    let omega64 = 2.0
-        * dot(td[0], cross(td[1], td[2]))
-            .abs()
-            .atan2(1.0 + dot(td[0], td[1]) + dot(td[1], td[2]) + dot(td[2], td[0]));
-    let well_defined = omega64 > 1e-6
-        && dot(td[0], td[1])
-            .min(dot(td[1], td[2]))
-            .min(dot(td[2], td[0]))
-            > -0.999;
-    // f32 rounding of a direction (~1e-7 rad) is amplified near a side of length close
-    // to π, whose great circle its end points determine poorly: by 1/sin(side).
-    let min_sin = [(0, 1), (1, 2), (2, 0)].iter().fold(1.0f64, |m, &(i, j)| {
-        let n = cross(td[i], td[j]);
-        m.min(dot(n, n).sqrt())
-    });
-    let tolerance = 5e-7 + 2e-7 / min_sin;
+    let sign = f64::from(exact_orientation(vertices));
+    let bound = containment_bound(&t);
     let u = u.map(f32::from_bits);
     let samples = [t.sample(u), t.sample_basu_owen(s)];
     for x in samples {
         assert_unit(x, "sample");
-        if well_defined {
-            let o = outside(td, unit(d(x)));
-            assert!(o < tolerance, "{x:?} is {o:e} rad outside {vertices:?}");
+        if !degenerate(&t, sign as i32) {
+            let o = outside_oriented(td, sign, unit(d(x)));
+            assert!(
+                o <= bound,
+                "{x:?} is {o:e} rad outside {vertices:?}, bound {bound:e}"
+            );
         }
         assert_inverse(t.invert(x));
         if !t.uses_planar_fallback() && omega > 0.0 {
             assert_eq!(t.pdf(x), (1.0 / omega).min(f32::MAX));
         }
     }
+    grid_scan(&t, 8);
     let w = w.map(f32::from_bits);
     assert_inverse(t.invert(w));
     let _ = t.invert_basu_owen(w);
