@@ -35,8 +35,30 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
 
 /// The sign of `a·(b×c)`, computed exactly: `1.0`, `-1.0` or `0.0`. Inputs must be
 /// finite (every caller has checked).
+///
+/// First the plain `f64` evaluation with Shewchuk's static error bound for it
+/// (`orient3d`'s `(7ε + 56ε²)·permanent`, `ε = 2^-53`): when the value exceeds the bound
+/// its sign is the exact sign, and the expansion is skipped (almost every triangle;
+/// on a soft-float Cortex-M the exact path costs about 30 times the filter).
 pub(crate) fn orientation(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> f64 {
     let [a, b, c] = [a, b, c].map(|v| v.map(f64::from));
+    let mut det = 0.0;
+    let mut permanent = 0.0;
+    for i in 0..3 {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        let (p, q) = (b[j] * c[k], b[k] * c[j]);
+        det += a[i] * (p - q);
+        permanent += a[i].abs() * (p.abs() + q.abs());
+    }
+    const EPS: f64 = f64::EPSILON / 2.0;
+    if det.abs() > (7.0 * EPS + 56.0 * EPS * EPS) * permanent {
+        return det.signum();
+    }
+    exact_sign(a, b, c)
+}
+
+/// The exact sign by expansion arithmetic (module docs).
+fn exact_sign(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> f64 {
     // a·(b×c) = Σ_i a_i·(b_j·c_k - b_k·c_j) over the cyclic (i, j, k).
     let mut terms = [0.0f64; 12];
     for i in 0..3 {
@@ -68,7 +90,7 @@ pub(crate) fn orientation(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> f64 {
 
 #[cfg(test)]
 mod tests {
-    use super::orientation;
+    use super::{exact_sign, orientation};
 
     /// The plain version: the determinant in `i128` after scaling every coordinate to
     /// an integer, for vertices whose coordinates are multiples of `2^-40` below 1.
@@ -104,6 +126,8 @@ mod tests {
             let (a, b, c) = (vertex(), vertex(), vertex());
             let want = exact(a, b, c);
             assert_eq!(orientation(a, b, c), want, "{a:?} {b:?} {c:?}");
+            let wide = |v: [f32; 3]| v.map(f64::from);
+            assert_eq!(exact_sign(wide(a), wide(b), wide(c)), want, "{a:?} {b:?} {c:?}");
             signs[(want + 1.0) as usize] += 1;
         }
         // Both orientations occur often, so the comparison is not vacuous.
