@@ -129,6 +129,59 @@ macro_rules! barycentric_type {
             pub const fn to_bits(&self) -> [$raw; 3] {
                 [self.b0.to_bits(), self.b1.to_bits(), self.b2.to_bits()]
             }
+
+            /// `2^BITS` as `f64` (exact: a power of two).
+            #[allow(clippy::cast_precision_loss)]
+            const ONE_F64: f64 = (1u128 << <$raw>::BITS) as f64;
+
+            /// `[b0, b1, b2]` as `f64`, each correctly rounded (exact for the 32-bit
+            /// type).
+            #[must_use]
+            #[allow(clippy::cast_precision_loss)] // the rounding is the documented result
+            pub fn to_f64(&self) -> [f64; 3] {
+                self.to_bits().map(|r| r as f64 / Self::ONE_F64)
+            }
+
+            /// `[b0, b1, b2]` as `f32`, each correctly rounded from the exact value.
+            /// Their `f32` sum is within a few units in the last place of one.
+            #[must_use]
+            #[allow(clippy::cast_precision_loss, clippy::cast_possible_truncation)]
+            pub fn to_f32(&self) -> [f32; 3] {
+                // r·2^-BITS in f64 is exact for 32 bits; for 64 bits the f64 rounding
+                // then the f32 one can differ from a single rounding only on exact ties
+                // of the f32 grid, which an f64-rounded value cannot straddle.
+                self.to_f64().map(|x| x as f32)
+            }
+
+            /// The nearest valid point to `b0`, `b1` (and `b2 = 1 - b0 - b1`), total on
+            /// every input: each is clamped into `[0, 1]` (NaN counts as 0) and truncated
+            /// to fixed point; a pair with `b0 + b1 > 1` is projected onto the edge
+            /// `b2 = 0` by lowering `b1`; the vertex `C` (`b0 = b1 = 0`, not
+            /// representable) becomes the point one unit from it along `CA`.
+            #[must_use]
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            pub fn from_f64(b0: f64, b1: f64) -> Self {
+                // Float-to-int `as` saturates and sends NaN to 0: ⌊x·2^BITS⌋ clamped.
+                let b0 = (b0 * Self::ONE_F64) as $raw;
+                // b0 + b1 <= 2^BITS: cap b1 at 2^BITS - b0, computed one size wider
+                // because for b0 = 0 the cap does not fit (a wrapped cap of 0 would
+                // discard b1).
+                let cap = (1 as $wide << <$raw>::BITS) - b0 as $wide;
+                let b1 = ((b1 * Self::ONE_F64) as $raw as $wide).min(cap) as $raw;
+                let (b0, b1) = if b0 == 0 && b1 == 0 { (1, 0) } else { (b0, b1) };
+                let b2 = b0.wrapping_add(b1).wrapping_neg();
+                // The sum is 2^BITS by construction; `from_bits` re-checks it.
+                match Self::from_bits(b0, b1, b2) {
+                    Some(b) => b,
+                    None => Self::from_bits_unchecked_sum(1, 0, <$raw>::MAX),
+                }
+            }
+
+            /// [`from_f64`](Self::from_f64) for `f32` coordinates (converted exactly).
+            #[must_use]
+            pub fn from_f32(b0: f32, b1: f32) -> Self {
+                Self::from_f64(f64::from(b0), f64::from(b1))
+            }
         }
     };
 }

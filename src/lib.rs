@@ -6,6 +6,7 @@
 mod barycentric;
 mod batch;
 pub mod bits;
+mod error;
 pub mod generators;
 mod sample_format;
 pub mod spherical;
@@ -13,6 +14,12 @@ pub mod triangle;
 
 pub use barycentric::{Barycentric, Barycentric64, BarycentricError};
 pub use batch::LengthMismatch;
+pub use error::Error;
 pub use fixed;
+/// The `heapless` the generators' `heapless::Vec` helpers use (version 0.9), so that a
+/// crate on another `heapless` can name the same types.
+pub use heapless;
 pub use sample_format::{sample_from_f32, sample_from_f64, sample_to_f32};
+pub use triangle::mapping::Mapping;
+pub use triangle::world::{FixedTriangle, Triangle, TriangleError};
 pub use triangle::{basu_owen, low_distortion, uniform, vertices};

@@ -266,6 +266,16 @@ proptest! {
     }
 
     #[test]
+    fn world_triangles_from_any_vertices(
+        t in prop::array::uniform3(prop::array::uniform3(word())),
+        nice in prop::array::uniform3(prop::array::uniform3(-100.0f32..100.0)),
+        u in word(), pair in prop::array::uniform2(word()), p in prop::array::uniform3(word()),
+    ) {
+        vertices::world_triangle(t, u, pair, p);
+        vertices::world_triangle(nice.map(|v| v.map(f32::to_bits)), u, pair, p);
+    }
+
+    #[test]
     fn vertices_slices_are_the_scalar_maps(
         input in prop::collection::vec((word(), word()), 0..6), len in 0..7usize,
         t in prop::array::uniform3(prop::array::uniform2(word())),

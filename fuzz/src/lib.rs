@@ -109,6 +109,8 @@ pub enum Triangles {
     PointF32_2([u32; 3], [[u32; 2]; 3]),
     PointF32_3([u32; 3], [[u32; 3]; 3]),
     PointF32Collapsed([u32; 3], [u32; 2]),
+    /// `Triangle` (world space) through every mapping, and its inverse.
+    World([[u32; 3]; 3], u32, [u32; 2], [u32; 3]),
 }
 
 impl Triangles {
@@ -120,6 +122,7 @@ impl Triangles {
             Self::PointF32_2(b, t) => vertices::point_f32(b, t),
             Self::PointF32_3(b, t) => vertices::point_f32(b, t),
             Self::PointF32Collapsed(b, v) => vertices::point_f32(b, [v; 3]),
+            Self::World(v, u, pair, p) => vertices::world_triangle(v, u, pair, p),
         }
     }
 }

@@ -44,6 +44,7 @@ pub(crate) fn orientation(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> f64 {
     let [a, b, c] = [a, b, c].map(|v| v.map(f64::from));
     let mut det = 0.0;
     let mut permanent = 0.0;
+    #[allow(clippy::needless_range_loop)] // i, j, k index three arrays cyclically
     for i in 0..3 {
         let (j, k) = ((i + 1) % 3, (i + 2) % 3);
         let (p, q) = (b[j] * c[k], b[k] * c[j]);
@@ -127,7 +128,11 @@ mod tests {
             let want = exact(a, b, c);
             assert_eq!(orientation(a, b, c), want, "{a:?} {b:?} {c:?}");
             let wide = |v: [f32; 3]| v.map(f64::from);
-            assert_eq!(exact_sign(wide(a), wide(b), wide(c)), want, "{a:?} {b:?} {c:?}");
+            assert_eq!(
+                exact_sign(wide(a), wide(b), wide(c)),
+                want,
+                "{a:?} {b:?} {c:?}"
+            );
             signs[(want + 1.0) as usize] += 1;
         }
         // Both orientations occur often, so the comparison is not vacuous.

@@ -3,8 +3,10 @@
 
 pub mod basu_owen;
 pub mod low_distortion;
+pub mod mapping;
 pub mod uniform;
 pub mod vertices;
+pub mod world;
 
 /// The density of a uniform distribution over the reference triangle with respect to
 /// area in `(b0, b1)`: `1 / area = 2`. Every planar mapping here is measure-preserving,

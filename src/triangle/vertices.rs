@@ -75,8 +75,18 @@ pub fn point_f32<const N: usize>(b: [f32; 3], triangle: &[[f32; N]; 3]) -> Optio
     } else {
         [0.0, 0.0, 1.0]
     };
+    Some(combine_f32([w0, w1, w2], triangle))
+}
+
+/// `w0·A + w1·B + w2·C` for finite `f32` vertices and non-negative `f64` weights that
+/// sum to one, in `f64`, rounded once to `f32` and kept in the vertices' bounding box
+/// (the error bound of [`point_f32`]). Shared by [`point_f32`] and
+/// [`Triangle`](super::world::Triangle).
+#[inline]
+pub(crate) fn combine_f32<const N: usize>(w: [f64; 3], triangle: &[[f32; N]; 3]) -> [f32; N] {
+    let [w0, w1, w2] = w;
     let [a, bv, c] = triangle;
-    Some(core::array::from_fn(|i| {
+    core::array::from_fn(|i| {
         let get = |v: &[f32; N]| v.get(i).map_or(0.0, |&x| f64::from(x));
         let (x, y, z) = (get(a), get(bv), get(c));
         let p = w0 * x + w1 * y + w2 * z;
@@ -84,7 +94,7 @@ pub fn point_f32<const N: usize>(b: [f32; 3], triangle: &[[f32; N]; 3]) -> Optio
         // `max`/`min` rather than `f64::clamp`, whose `min <= max` assertion is a panic
         // path the optimiser cannot remove (the no-panic check in `platforms/no-panic`).
         p.max(x.min(y).min(z)).min(x.max(y).max(z)) as f32
-    }))
+    })
 }
 
 /// [`point`] over a slice of barycentrics on one triangle.

@@ -86,3 +86,44 @@ pub fn slices(pairs: &[(u32, u32)], out_len: usize, triangle: [[i32; 2]; 3], f: 
         |b| vertices::point_f32(b, &t),
     );
 }
+
+/// `Triangle::new` on any bit patterns: `NonFinite` exactly when a coordinate is NaN or
+/// infinite; otherwise an area `≥ 0` (`+∞` only past `f32`'s range), `pdf` finite and
+/// `≥ 0` (`0` exactly for a zero or infinite area), and every mapping's point finite
+/// and inside the vertices' bounding box; inverses of any point total.
+pub fn world_triangle(v: [[u32; 3]; 3], u: u32, pair: [u32; 2], p: [u32; 3]) {
+    use trisample::triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
+    use trisample::{Triangle, TriangleError};
+    let v = v.map(|x| x.map(f32::from_bits));
+    let finite = v.iter().flatten().all(|x| x.is_finite());
+    let t = match Triangle::new(v) {
+        Err(TriangleError::NonFinite) => return assert!(!finite),
+        Ok(t) => t,
+    };
+    assert!(finite);
+    let (area, pdf) = (t.area(), t.pdf());
+    assert!(area >= 0.0 && !area.is_nan(), "{area}");
+    assert!(pdf.is_finite() && pdf >= 0.0);
+    assert_eq!(
+        pdf == 0.0,
+        area == 0.0 || area.is_infinite(),
+        "{area} {pdf}"
+    );
+    let inside = |q: [f32; 3]| {
+        for i in 0..3 {
+            let lo = v[0][i].min(v[1][i]).min(v[2][i]);
+            let hi = v[0][i].max(v[1][i]).max(v[2][i]);
+            assert!(lo <= q[i] && q[i] <= hi, "{q:?} outside the box of {v:?}");
+        }
+    };
+    inside(t.sample::<BasuOwen>(u));
+    inside(t.sample::<BasuOwen64>(u64::from(u) << 32 | u64::from(pair[0])));
+    inside(t.sample::<SquareRoot>(pair));
+    inside(t.sample::<LowDistortion>(pair));
+    let p = p.map(f32::from_bits);
+    let _ = (
+        t.invert::<BasuOwen>(p),
+        t.invert::<SquareRoot>(p),
+        t.invert::<BasuOwen64>(p),
+    );
+}

@@ -39,6 +39,8 @@ use trisample::generators::sobol::{Sobol02, sobol_dimension1, sobol02};
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
 use trisample::generators::{Sequence, collect_heapless};
 use trisample::spherical::{SphericalTriangle, solid_angle};
+use trisample::triangle::mapping::{self, BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
+use trisample::{Error, FixedTriangle, Triangle, TriangleError};
 use trisample::{
     Barycentric, Barycentric64, basu_owen, bits, low_distortion, sample_from_f32, sample_from_f64,
     sample_to_f32, uniform, vertices,
@@ -205,6 +207,36 @@ fn exercise() {
         any(&mut float3[..]),
     ));
 
+    // World-space triangles through every mapping, and the Mapping slice adapter.
+    if let Ok(t) = Triangle::new(any([[0.0f32; 3]; 3])) {
+        keep((t.area(), t.pdf(), t.is_degenerate(), t.vertices()));
+        keep(t.sample::<BasuOwen>(any(0)));
+        keep(t.sample::<BasuOwen64>(any(0)));
+        keep(t.sample::<SquareRoot>(any([0; 2])));
+        keep(t.sample::<LowDistortion>(any([0; 2])));
+        keep(t.invert::<BasuOwen>(any([0.0; 3])));
+        keep(t.invert::<BasuOwen64>(any([0.0; 3])));
+        keep(t.invert::<SquareRoot>(any([0.0; 3])));
+        keep(t.invert::<LowDistortion>(any([0.0; 3])));
+    }
+    if let Ok(t) = Triangle::new(any([[0.0f32; 2]; 3])) {
+        keep(t.sample::<BasuOwen>(any(0)));
+        keep(t.invert::<BasuOwen>(any([0.0; 2])));
+    }
+    let ft = FixedTriangle::new(any([[0i32; 3]; 3]));
+    keep((ft.area(), ft.pdf(), ft.vertices()));
+    keep(ft.sample::<BasuOwen>(any(0)));
+    keep(ft.sample::<LowDistortion>(any([0; 2])));
+    keep(ft.invert::<BasuOwen>(any([0; 3])));
+    keep(ft.invert::<BasuOwen64>(any([0; 3])));
+    keep(Barycentric::from_f64(any(0.0), any(0.0)));
+    keep(Barycentric::from_f32(any(0.0), any(0.0)));
+    keep(Barycentric64::from_f64(any(0.0), any(0.0)));
+    keep((p.to_f32(), p.to_f64()));
+    keep(mapping::sample_slice::<BasuOwen>(any(&samples[..]), any(&mut points[..])));
+    keep(mapping::invert_slice::<SquareRoot>(any(&points[..]), any(&mut pairs[..])));
+    keep(write!(Sink, "{}", Error::from(TriangleError::NonFinite)));
+
     // Generators.
     let mut rng = Pcg32::new(any(0), any(0));
     keep(Pcg32::from_seed(any(0)));
@@ -299,6 +331,7 @@ fn exercise() {
     keep(solid_angle(v[0], v[1], v[2]));
     if let Ok(t) = SphericalTriangle::new(v[0], v[1], v[2]) {
         keep((t.vertices(), t.solid_angle(), t.uses_planar_fallback()));
+        keep((t.uses_hemisphere_fallback(), t.is_degenerate(), t.hemisphere_deficit()));
         keep(t.sample(any([0.0; 2])));
         keep(t.invert(any([0.0; 3])));
         keep(t.pdf(any([0.0; 3])));

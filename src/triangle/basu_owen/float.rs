@@ -53,21 +53,10 @@ pub fn invert_f32(b0: f32, b1: f32) -> f32 {
 }
 
 /// `b0`, `b1` as `f32` to the nearest valid [`Barycentric`], with the total rules of
-/// [`invert_f32`].
+/// [`invert_f32`]: the same as [`Barycentric::from_f32`], which is where it lives now.
 #[must_use]
 pub fn barycentric_from_f32(b0: f32, b1: f32) -> Barycentric {
-    // `sample_from_f32` already clamps NaN/negative to 0 and >= 1 to the last value.
-    let b0 = sample_from_f32(b0);
-    // b0 + b1 <= 2^32: cap b1 at 2^32 - b0, computed in 64 bits because for b0 = 0 the
-    // cap 2^32 does not fit a u32 (a wrapped cap of 0 would discard b1).
-    let b1 = u64::from(sample_from_f32(b1)).min((1 << 32) - u64::from(b0)) as u32;
-    let (b0, b1) = if b0 == 0 && b1 == 0 { (1, 0) } else { (b0, b1) }; // not vertex C
-    let b2 = b0.wrapping_add(b1).wrapping_neg();
-    // The sum is 2^32 by construction; `from_bits` re-checks it rather than trusting it.
-    match Barycentric::from_bits(b0, b1, b2) {
-        Some(b) => b,
-        None => Barycentric::from_bits_unchecked_sum(1, 0, u32::MAX),
-    }
+    Barycentric::from_f32(b0, b1)
 }
 
 /// A centroid coordinate in 0.32 fixed point to the correctly rounded `f32` of the

@@ -1,0 +1,255 @@
+//! Triangles in world space: built once from three vertices, then sampled by any
+//! [`Mapping`], with their area, density and inverse. [`Triangle`] has `f32` vertices
+//! (renderers); [`FixedTriangle`] has `i32` fixed-point vertices (firmware). Both work in
+//! 2-D or 3-D (`N`, default 3).
+//!
+//! ```
+//! use trisample::triangle::mapping::{BasuOwen, SquareRoot};
+//! use trisample::triangle::world::Triangle;
+//!
+//! let light = Triangle::new([[0.0, 2.0, 0.0], [1.0, 2.0, 0.0], [0.0, 2.0, 1.0]])?;
+//! assert_eq!(light.area(), 0.5);
+//! assert_eq!(light.pdf(), 2.0); // 1 / area, with respect to world-space area
+//!
+//! // A u32 sample goes straight to a world point: all 32 bits are used.
+//! // 0x8000_0000 is the base-4 digit 2 first: the corner cell at the second vertex.
+//! let p = light.sample::<BasuOwen>(0x8000_0000);
+//! assert!(p[0] > 0.5 && p[1] == 2.0);
+//! // The inverse from a point (projected onto the plane, clamped into the triangle).
+//! assert_eq!(light.invert::<BasuOwen>(p), 0x8000_0000);
+//! // Other mappings the same way; an f32 point holds about 24 bits of a 2-D sample.
+//! let q = light.sample::<SquareRoot>([1 << 31, 1 << 30]);
+//! let [s0, s1] = light.invert::<SquareRoot>(q);
+//! assert!(s0.abs_diff(1 << 31) < 1 << 10 && s1.abs_diff(1 << 30) < 1 << 10);
+//! # Ok::<(), trisample::Error>(())
+//! ```
+//!
+//! # Accuracy
+//!
+//! A point is the convex combination of the vertices with the mapping's exact
+//! fixed-point weights, computed in `f64` and rounded once to `f32` (for `i32` vertices:
+//! exactly in `i128`, rounded once): see [`vertices`](super::vertices). The area is
+//! `½·√(|e0|²·|e1|² - (e0·e1)²)` in `f64` (edges from the third vertex), rounded to
+//! `f32`. The inverse solves for the barycentrics of the point's projection onto the
+//! triangle's plane in `f64`, clamps them into the triangle and hands them to the
+//! mapping's inverse; a point that `sample` produced comes back to its sample when the
+//! triangle resolves the mapping's cells at `f32` precision (cells of side `2^-16` of
+//! the triangle, i.e. any triangle whose size is within about `2^7` of its distance
+//! from the origin).
+//!
+//! # Degenerate triangles
+//!
+//! Zero-area (collinear or coincident) vertices are accepted: `area` is `0`, `pdf` is
+//! `0` (there is no density to speak of; a renderer should skip the triangle), samples
+//! land on the segment or point the triangle collapsed to, and the inverse treats every
+//! point as the point `C` (the third vertex) and returns the sample of the point one
+//! unit from it (see [`Barycentric::from_f64`]).
+
+use super::mapping::{Mapping, Point};
+use super::vertices::{combine_f32, point as point_fixed};
+use crate::barycentric::{Barycentric, Barycentric64};
+
+/// Why three vertices do not make a [`Triangle`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum TriangleError {
+    /// A vertex coordinate is NaN or infinite.
+    NonFinite,
+}
+
+impl core::fmt::Display for TriangleError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str("a vertex coordinate is NaN or infinite")
+    }
+}
+
+impl core::error::Error for TriangleError {}
+
+/// `½·√(|e0|²·|e1|² - (e0·e1)²)` for the edges `e0 = A - C`, `e1 = B - C` (Lagrange's
+/// identity, any dimension), and the Gram matrix the inverse solves with.
+fn gram<const N: usize>(v: &[[f64; N]; 3]) -> ([[f64; N]; 2], [f64; 3]) {
+    let e = [0, 1].map(|k| core::array::from_fn(|i| v[k][i] - v[2][i]));
+    let dot = |x: &[f64; N], y: &[f64; N]| x.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
+    let (d00, d01, d11) = (dot(&e[0], &e[0]), dot(&e[0], &e[1]), dot(&e[1], &e[1]));
+    (e, [d00, d01, d11])
+}
+
+fn area_of(g: [f64; 3]) -> f64 {
+    0.5 * libm::sqrt((g[0] * g[2] - g[1] * g[1]).max(0.0))
+}
+
+/// The barycentrics `(b0, b1)` of the projection of `p` onto the plane of `v`
+/// (least squares on `p - C = b0·e0 + b1·e1`); `(0, 0)` for a degenerate triangle or a
+/// non-finite point.
+fn barycentric_of<const N: usize>(v: &[[f64; N]; 3], p: [f64; N]) -> (f64, f64) {
+    let (e, [d00, d01, d11]) = gram(v);
+    let d: [f64; N] = core::array::from_fn(|i| p[i] - v[2][i]);
+    let dot = |x: &[f64; N], y: &[f64; N]| x.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
+    let (r0, r1) = (dot(&d, &e[0]), dot(&d, &e[1]));
+    let det = d00 * d11 - d01 * d01;
+    // NaN fails `det > 0.0` too.
+    if det.is_nan() || det <= 0.0 || !det.is_finite() {
+        return (0.0, 0.0);
+    }
+    let b0 = (d11 * r0 - d01 * r1) / det;
+    let b1 = (d00 * r1 - d01 * r0) / det;
+    if b0.is_finite() && b1.is_finite() {
+        (b0, b1)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
+/// A triangle with `f32` vertices `[A, B, C]` in `N` dimensions (default 3), for
+/// renderers. See the [module docs](self).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Triangle<const N: usize = 3> {
+    vertices: [[f32; N]; 3],
+    area: f32,
+}
+
+impl<const N: usize> Triangle<N> {
+    /// The triangle `[A, B, C]`.
+    ///
+    /// # Errors
+    /// [`TriangleError::NonFinite`] when a coordinate is NaN or infinite. Degenerate
+    /// triangles are accepted (module docs).
+    #[allow(clippy::cast_possible_truncation)] // rounding the area to f32 is the point
+    pub fn new(vertices: [[f32; N]; 3]) -> Result<Self, TriangleError> {
+        if !vertices.iter().flatten().all(|x| x.is_finite()) {
+            return Err(TriangleError::NonFinite);
+        }
+        // In f64 nothing overflows: differences of finite f32 are below 2^129, and the
+        // Gram products below 2^(4·129) = 2^516 < f64::MAX.
+        let (_, g) = gram(&vertices.map(|v| v.map(f64::from)));
+        Ok(Self {
+            vertices,
+            area: area_of(g) as f32,
+        })
+    }
+
+    /// The vertices `[A, B, C]`.
+    #[must_use]
+    pub const fn vertices(&self) -> [[f32; N]; 3] {
+        self.vertices
+    }
+
+    /// The area in squared vertex units, `0` for a degenerate triangle (an area beyond
+    /// `f32`'s range, from vertices near `±f32::MAX`, is `+∞`, and then `pdf` is `0`).
+    #[must_use]
+    pub const fn area(&self) -> f32 {
+        self.area
+    }
+
+    /// The density of every mapping's samples with respect to area: `1/area`, capped
+    /// at `f32::MAX`; `0` for a degenerate triangle.
+    #[must_use]
+    pub fn pdf(&self) -> f32 {
+        // 1/∞ = 0 too: an area too large for f32 has no usable density.
+        if self.area > 0.0 {
+            (1.0 / self.area).min(f32::MAX)
+        } else {
+            0.0
+        }
+    }
+
+    /// Whether the area is zero (collinear or coincident vertices, or an area below
+    /// `f32`'s smallest positive value).
+    #[must_use]
+    pub fn is_degenerate(&self) -> bool {
+        self.area == 0.0
+    }
+
+    /// The world point `b0·A + b1·B + b2·C` of a point of the reference triangle
+    /// ([`Barycentric`] or [`Barycentric64`]), rounded once to `f32`.
+    #[must_use]
+    pub fn point<P: Point>(&self, b: P) -> [f32; N] {
+        combine_f32(b.to_f64(), &self.vertices)
+    }
+
+    /// The world point of sample `u` under the mapping `M`:
+    /// `self.point(M::sample(u))`.
+    #[must_use]
+    pub fn sample<M: Mapping>(&self, u: M::Sample) -> [f32; N] {
+        self.point(M::sample(u))
+    }
+
+    /// The barycentrics of `p`'s projection onto the triangle's plane, clamped into
+    /// the triangle (module docs). A non-finite `p` counts as the vertex `C`.
+    #[must_use]
+    pub fn barycentric<P: Point>(&self, p: [f32; N]) -> P {
+        let (b0, b1) = barycentric_of(&self.vertices.map(|v| v.map(f64::from)), p.map(f64::from));
+        P::from_f64(b0, b1)
+    }
+
+    /// The sample of mapping `M` whose cell contains `p` (projected and clamped as in
+    /// [`barycentric`](Self::barycentric)).
+    #[must_use]
+    pub fn invert<M: Mapping>(&self, p: [f32; N]) -> M::Sample {
+        M::invert(self.barycentric(p))
+    }
+}
+
+/// A triangle with `i32` fixed-point vertices `[A, B, C]` in `N` dimensions (any
+/// fixed-point format; results are in the same format), for firmware. Every `i32` is
+/// valid, so construction cannot fail.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct FixedTriangle<const N: usize = 3> {
+    vertices: [[i32; N]; 3],
+}
+
+impl<const N: usize> FixedTriangle<N> {
+    /// The triangle `[A, B, C]`.
+    #[must_use]
+    pub const fn new(vertices: [[i32; N]; 3]) -> Self {
+        Self { vertices }
+    }
+
+    /// The vertices `[A, B, C]`.
+    #[must_use]
+    pub const fn vertices(&self) -> [[i32; N]; 3] {
+        self.vertices
+    }
+
+    /// The area in squared vertex units (raw integer units), in `f64` (module docs);
+    /// `0` for a degenerate triangle.
+    #[must_use]
+    pub fn area(&self) -> f64 {
+        area_of(gram(&self.vertices.map(|v| v.map(f64::from))).1)
+    }
+
+    /// `1/area` with respect to area in squared raw units; `0` for a degenerate
+    /// triangle.
+    #[must_use]
+    pub fn pdf(&self) -> f64 {
+        let a = self.area();
+        if a > 0.0 { 1.0 / a } else { 0.0 }
+    }
+
+    /// The point `b0·A + b1·B + b2·C`, computed exactly and rounded once to nearest
+    /// (ties towards `+∞`): [`vertices::point`](super::vertices::point).
+    #[must_use]
+    pub fn point(&self, b: Barycentric) -> [i32; N] {
+        point_fixed(b, &self.vertices)
+    }
+
+    /// The point of sample `u` under a 32-bit mapping `M`.
+    #[must_use]
+    pub fn sample<M: Mapping<Point = Barycentric>>(&self, u: M::Sample) -> [i32; N] {
+        self.point(M::sample(u))
+    }
+
+    /// The sample of mapping `M` whose cell contains `p`'s projection onto the plane,
+    /// clamped into the triangle (computed in `f64`).
+    #[must_use]
+    pub fn invert<M: Mapping>(&self, p: [i32; N]) -> M::Sample {
+        let (b0, b1) = barycentric_of(&self.vertices.map(|v| v.map(f64::from)), p.map(f64::from));
+        M::invert(M::Point::from_f64(b0, b1))
+    }
+}
+
+// Keep the 64-bit point type in scope for the docs' links.
+#[allow(unused_imports)]
+use Barycentric64 as _;

@@ -1,0 +1,246 @@
+//! World-space triangles (`Triangle`, `FixedTriangle`) and the `Mapping` contract,
+//! against independent references: areas from the cross product, points inside their
+//! triangle with the mapping's weights, round trips through the inverse, and the
+//! documented answers for degenerate and non-finite input.
+
+use trisample::triangle::mapping::{
+    self, BasuOwen, BasuOwen64, LowDistortion, Mapping, SquareRoot,
+};
+use trisample::{Barycentric, Error, FixedTriangle, Triangle, TriangleError, basu_owen, vertices};
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// Area from the cross product (not the Gram form the library uses).
+fn area_cross(v: [[f32; 3]; 3]) -> f64 {
+    let v = v.map(|p| p.map(f64::from));
+    let e0 = [0, 1, 2].map(|i| v[1][i] - v[0][i]);
+    let e1 = [0, 1, 2].map(|i| v[2][i] - v[0][i]);
+    let n = cross(e0, e1);
+    0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+}
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u32 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 32) as u32
+    }
+    fn coord(&mut self) -> f32 {
+        (self.next() as f32 / 4_294_967_296.0 - 0.5) * 20.0
+    }
+    fn triangle(&mut self) -> [[f32; 3]; 3] {
+        [0, 1, 2].map(|_| [self.coord(), self.coord(), self.coord()])
+    }
+}
+
+#[test]
+fn area_and_pdf_match_the_cross_product() {
+    let mut rng = Rng(1);
+    for _ in 0..1000 {
+        let v = rng.triangle();
+        let t = Triangle::new(v).unwrap();
+        let want = area_cross(v);
+        assert!((f64::from(t.area()) - want).abs() <= 1e-6 * want, "{v:?}");
+        assert!((f64::from(t.pdf()) * want - 1.0).abs() < 1e-6);
+    }
+    let unit = Triangle::new([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]).unwrap();
+    assert_eq!((unit.area(), unit.pdf()), (0.5, 2.0));
+}
+
+/// Every mapping's world point lies on the triangle at the mapping's weights, and the
+/// inverse recovers the sample (triangles of size ~10, where f32 resolves the cells).
+#[test]
+fn points_carry_the_mapping_weights_and_invert_back() {
+    fn check<M: Mapping>(t: &Triangle, u: M::Sample)
+    where
+        M::Sample: PartialEq + core::fmt::Debug,
+    {
+        let p = t.sample::<M>(u);
+        let w = trisample::triangle::mapping::Point::to_f64(M::sample(u));
+        let v = t.vertices().map(|x| x.map(f64::from));
+        for i in 0..3 {
+            let exact = w[0] * v[0][i] + w[1] * v[1][i] + w[2] * v[2][i];
+            // One f32 rounding of a value of magnitude < 10.
+            assert!((f64::from(p[i]) - exact).abs() <= 1e-6, "{u:?}");
+        }
+        let back = t.invert::<M>(p);
+        // The f32 point resolves the cell, but not always the last bits of a 2-D sample.
+        let again = t.sample::<M>(back);
+        let d = (0..3)
+            .map(|i| (again[i] - p[i]).abs())
+            .fold(0.0f32, f32::max);
+        assert!(d <= 1e-5, "{u:?} -> {p:?} -> {back:?} -> {again:?}");
+    }
+    let mut rng = Rng(2);
+    for _ in 0..200 {
+        let t = Triangle::new(rng.triangle()).unwrap();
+        if t.area() < 1.0 {
+            continue;
+        }
+        for _ in 0..50 {
+            let (a, b) = (rng.next(), rng.next());
+            check::<BasuOwen>(&t, a);
+            check::<BasuOwen64>(&t, u64::from(a) << 32 | u64::from(b));
+            check::<SquareRoot>(&t, [a, b]);
+            check::<LowDistortion>(&t, [a, b]);
+        }
+    }
+}
+
+/// Basu–Owen's inverse recovers the exact `u32` sample: the cells (side 2^-16 of a
+/// triangle of size ~10) are far larger than f32's resolution.
+#[test]
+fn basu_owen_round_trips_exactly_in_world_space() {
+    let t = Triangle::new([[1.0, 2.0, 3.0], [9.0, 2.5, 3.0], [2.0, 8.0, -1.0]]).unwrap();
+    let mut rng = Rng(3);
+    for _ in 0..20_000 {
+        // Level-8 cells (the top 16 bits): the point is the cell's centroid.
+        let u = rng.next() & 0xffff_0000 | 0x5555;
+        assert_eq!(t.invert::<BasuOwen>(t.sample::<BasuOwen>(u)) >> 16, u >> 16);
+    }
+}
+
+/// `sample_f32(sample_to_f32(u))` keeps 24 bits of `u`; a world triangle keeps all 32.
+#[test]
+fn a_u32_sample_keeps_its_low_bits() {
+    let t = Triangle::new([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]).unwrap();
+    let (u, v) = (0x1234_5600, 0x1234_56ff); // differ only in the low 8 bits
+    assert_eq!(
+        basu_owen::sample_f32(trisample::sample_to_f32(u)),
+        basu_owen::sample_f32(trisample::sample_to_f32(v))
+    );
+    assert_ne!(t.sample::<BasuOwen>(u), t.sample::<BasuOwen>(v));
+}
+
+#[test]
+fn degenerate_and_non_finite_triangles_have_documented_answers() {
+    assert_eq!(
+        Triangle::new([[f32::NAN, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),
+        Err(TriangleError::NonFinite)
+    );
+    assert_eq!(
+        Triangle::new([[0.0, 0.0], [f32::INFINITY, 0.0], [0.0, 1.0]]),
+        Err(TriangleError::NonFinite)
+    );
+    let e: Error = Triangle::<3>::new([[0.0, 0.0, f32::NEG_INFINITY]; 3])
+        .unwrap_err()
+        .into();
+    assert_eq!(e, Error::Triangle(TriangleError::NonFinite));
+    // Collinear: area 0, pdf 0, samples on the segment.
+    let t = Triangle::new([[0.0, 0.0, 0.0], [2.0, 2.0, 2.0], [1.0, 1.0, 1.0]]).unwrap();
+    assert!(t.is_degenerate());
+    assert_eq!((t.area(), t.pdf()), (0.0, 0.0));
+    let p = t.sample::<BasuOwen>(12345);
+    assert!(p[0] == p[1] && p[1] == p[2] && (0.0..=2.0).contains(&p[0]));
+    // The inverse treats every point as C and returns the sample next to it.
+    assert_eq!(
+        t.barycentric::<Barycentric>([5.0, 0.0, 0.0]),
+        Barycentric::from_f64(0.0, 0.0)
+    );
+    let point = Triangle::new([[3.0, 4.0]; 3]).unwrap();
+    assert_eq!(point.sample::<SquareRoot>([7, 9]), [3.0, 4.0]);
+    // Non-finite query points count as C.
+    let t = Triangle::new([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap();
+    assert_eq!(
+        t.barycentric::<Barycentric>([f32::NAN, 1.0]),
+        Barycentric::from_f64(0.0, 0.0)
+    );
+    // Huge vertices: area overflows f32 to +∞, pdf 0, samples finite.
+    let big = Triangle::new([
+        [-f32::MAX, -f32::MAX],
+        [f32::MAX, -f32::MAX],
+        [0.0, f32::MAX],
+    ])
+    .unwrap();
+    assert_eq!((big.area(), big.pdf()), (f32::INFINITY, 0.0));
+    assert!(big.sample::<BasuOwen>(7).iter().all(|x| x.is_finite()));
+}
+
+#[test]
+fn fixed_triangles_are_the_exact_vertices_point() {
+    let v = [
+        [1 << 20, -(3 << 18), 5],
+        [-(1 << 22), 1 << 21, 0],
+        [7, 7, 1 << 23],
+    ];
+    let t = FixedTriangle::new(v);
+    let mut rng = Rng(4);
+    for _ in 0..10_000 {
+        let u = rng.next();
+        assert_eq!(
+            t.sample::<BasuOwen>(u),
+            vertices::point(basu_owen::sample(u), &v)
+        );
+        // The fixed point round trips at level 8 (cells of 2^14 raw units).
+        let u = u & 0xffff_0000 | 0x5555;
+        assert_eq!(t.invert::<BasuOwen>(t.sample::<BasuOwen>(u)) >> 16, u >> 16);
+    }
+    // Area: the integer cross product in i128.
+    let e0 = [0, 1, 2].map(|i| i128::from(v[0][i] - v[2][i]));
+    let e1 = [0, 1, 2].map(|i| i128::from(v[1][i] - v[2][i]));
+    let n = [
+        e0[1] * e1[2] - e0[2] * e1[1],
+        e0[2] * e1[0] - e0[0] * e1[2],
+        e0[0] * e1[1] - e0[1] * e1[0],
+    ];
+    let twice_sq = n.iter().map(|x| x * x).sum::<i128>() as f64;
+    assert!((t.area() - 0.5 * twice_sq.sqrt()).abs() <= 1e-9 * t.area());
+    assert_eq!(FixedTriangle::new([[5, 5]; 3]).pdf(), 0.0);
+}
+
+#[test]
+fn the_slice_adapter_is_the_scalar_map_or_a_length_mismatch() {
+    let u: Vec<[u32; 2]> = (0..64u32)
+        .map(|i| [i.wrapping_mul(0x9e37_79b9), i << 26])
+        .collect();
+    let mut out = vec![basu_owen::sample(0); 64];
+    mapping::sample_slice::<LowDistortion>(&u, &mut out).unwrap();
+    for (x, p) in u.iter().zip(&out) {
+        assert_eq!(*p, trisample::low_distortion::sample(*x));
+    }
+    let mut back = vec![[0u32; 2]; 64];
+    mapping::invert_slice::<LowDistortion>(&out, &mut back).unwrap();
+    for (p, x) in out.iter().zip(&back) {
+        assert_eq!(*x, trisample::low_distortion::invert(*p));
+    }
+    let mut short = vec![basu_owen::sample(0); 3];
+    let e = mapping::sample_slice::<SquareRoot>(&u, &mut short).unwrap_err();
+    assert_eq!((e.input, e.output), (64, 3));
+    assert!(
+        short.iter().all(|p| *p == basu_owen::sample(0)),
+        "left untouched"
+    );
+}
+
+#[test]
+fn barycentric_float_conversions() {
+    let mut rng = Rng(5);
+    for _ in 0..100_000 {
+        let b = basu_owen::sample(rng.next());
+        let [r0, r1, r2] = b.to_bits();
+        let f = b.to_f64();
+        // Exact: r / 2^32.
+        assert_eq!(f, [r0, r1, r2].map(|r| r as f64 / 4_294_967_296.0));
+        assert_eq!(b.to_f32(), f.map(|x| x as f32));
+        // from_f64 of an exact value is the value.
+        assert_eq!(Barycentric::from_f64(f[0], f[1]), b);
+        // The old basu_owen::barycentric_from_f32 is the same function.
+        let (x, y) = (f32::from_bits(rng.next()), f32::from_bits(rng.next()));
+        assert_eq!(
+            Barycentric::from_f32(x, y),
+            basu_owen::barycentric_from_f32(x, y)
+        );
+    }
+    let b64 = basu_owen::sample_64(0x0123_4567_89ab_cdef);
+    let [r0, ..] = b64.to_bits();
+    assert_eq!(b64.to_f64()[0], r0 as f64 / 18_446_744_073_709_551_616.0);
+}
