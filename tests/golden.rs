@@ -1,10 +1,17 @@
 //! The golden vectors `tests/golden/vectors.txt`: regenerated from the shared generator
-//! (`platforms/golden`, the same code the firmware demos and the wasm module run) and
-//! compared with the file, and every line checked against an independent reference.
+//! (`tests/golden/generator.rs`, the same code the firmware demos and the wasm module run
+//! through `platforms/golden`) and compared with the file, and every line checked
+//! against an independent reference.
 //!
 //! `TRISAMPLE_BLESS=1 cargo test --test golden` rewrites the file (the checks still run).
 
 mod common;
+// The one generator, also built as the `no_std` crate `platforms/golden` for the
+// firmware and wasm; included here so that the packaged crate's tests need no path
+// dependency. Its firmware-side helpers (`Compare`) are unused on the host.
+#[allow(dead_code)]
+#[path = "golden/generator.rs"]
+mod trisample_golden;
 
 use common::{error_in_thirds_of_ulp, seed_loop_exact, van_der_corput_base4_plain};
 use std::path::Path;

@@ -1,0 +1,402 @@
+//! The golden vectors: fixed inputs run through every mapping and generator, one
+//! [`Record`] per result.
+//!
+//! This is the ONE generator of the vectors. The host test (`tests/golden.rs` in the
+//! library) includes this file as a module, writes the vectors to
+//! `tests/golden/vectors.txt` and checks them against independent references; the
+//! firmware demos and the wasm module call the same [`for_each_record`] through the
+//! `no_std` crate `platforms/golden` (which includes this file too) on their own target,
+//! and their output is compared with that file bit for bit. The file lives under
+//! `tests/` so that the packaged crate's tests have it.
+//!
+//! Adding a mapping or a generator is one line in [`for_each_record`] (plus, in the
+//! host test, the independent check of its family).
+//!
+//! A line is `name [inputs] -> [outputs]`, every value a 32-bit word in 8 lowercase hex
+//! digits (64-bit values as two words, high first; `f32` as its bit pattern). This is
+//! exactly what `defmt::println!("{=str} {=[?]:08x} -> {=[?]:08x}", ..)` prints through
+//! `defmt-print`, so the text and the `defmt` firmware give the same lines.
+//!
+//! `no_std` code: only `core` is used (the including crate sets the attributes).
+
+use core::fmt;
+use trisample::basu_owen;
+use trisample::generators::radical_inverse::{van_der_corput_base2, van_der_corput_base4};
+use trisample::generators::random::{Pcg32, hash32, hash32_pair};
+use trisample::generators::sobol::sobol02;
+use trisample::triangle::{low_distortion, uniform};
+use trisample::{Barycentric, Barycentric64};
+
+/// One golden result: a function name, its input words and its output words.
+#[derive(Clone, Copy, Debug)]
+pub struct Record<'a> {
+    /// What was computed, e.g. `basu_owen::sample`.
+    pub name: &'static str,
+    /// The input words.
+    pub input: &'a [u32],
+    /// The output words.
+    pub output: &'a [u32],
+}
+
+impl fmt::Display for Record<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name)?;
+        f.write_str(" ")?;
+        write_words(f, self.input)?;
+        f.write_str(" -> ")?;
+        write_words(f, self.output)
+    }
+}
+
+fn write_words(f: &mut fmt::Formatter<'_>, words: &[u32]) -> fmt::Result {
+    f.write_str("[")?;
+    for (i, w) in words.iter().enumerate() {
+        if i > 0 {
+            f.write_str(", ")?;
+        }
+        write!(f, "{w:08x}")?;
+    }
+    f.write_str("]")
+}
+
+/// The 32-bit samples every `u32` mapping is run on: the ends, digit patterns, and the
+/// first outputs of `Pcg32::new(42, 54)` (whose values are published).
+pub const SAMPLES: [u32; 16] = [
+    0x0000_0000,
+    0xffff_ffff,
+    0x8000_0000,
+    0x0000_0001,
+    0x5555_5555,
+    0xaaaa_aaaa,
+    0x1b1b_1b1b,
+    0xe4e4_e4e4,
+    0x0123_4567,
+    0x89ab_cdef,
+    0xa15c_02b7,
+    0x7b47_f409,
+    0xba1d_3330,
+    0x83d2_f293,
+    0xbfa4_784b,
+    0xcbed_606e,
+];
+
+/// The `f32` samples of the float façade (exactly representable, plus the clamped
+/// cases NaN, -1, 1, +inf).
+pub const SAMPLES_F32: [f32; 10] = [
+    0.0,
+    0.5,
+    0.25,
+    0.1,
+    0.999_999_94,
+    0.333_333_34,
+    f32::NAN,
+    -1.0,
+    1.0,
+    f32::INFINITY,
+];
+
+/// How many outputs of each generator are recorded.
+pub const SEQUENCE_LEN: usize = 8;
+
+/// Calls `f` with every golden record, in file order.
+pub fn for_each_record(f: &mut dyn FnMut(&Record<'_>)) {
+    mapping(f, "basu_owen::sample", basu_owen::sample);
+    inverse(f, "basu_owen::invert", basu_owen::sample, basu_owen::invert);
+    mapping_64(f, "basu_owen::sample_64", basu_owen::sample_64);
+    inverse_64(
+        f,
+        "basu_owen::invert_64",
+        basu_owen::sample_64,
+        basu_owen::invert_64,
+    );
+    mapping_f32(f, "basu_owen::sample_f32", basu_owen::sample_f32);
+    inverse_f32(
+        f,
+        "basu_owen::invert_f32",
+        basu_owen::sample_f32,
+        basu_owen::invert_f32,
+    );
+    mapping_2d(f, "uniform::sample", uniform::sample);
+    inverse_2d(f, "uniform::invert", uniform::sample, uniform::invert);
+    mapping_2d(f, "low_distortion::sample", low_distortion::sample);
+    inverse_2d(
+        f,
+        "low_distortion::invert",
+        low_distortion::sample,
+        low_distortion::invert,
+    );
+    index_map(f, "radical_inverse::van_der_corput_base2", |i| {
+        [van_der_corput_base2(i)]
+    });
+    index_map(f, "radical_inverse::van_der_corput_base4", |i| {
+        [van_der_corput_base4(i)]
+    });
+    index_map(f, "sobol::sobol02", sobol02);
+    sequence(f, "random::Pcg32::new", &[42, 0, 54, 0], Pcg32::new(42, 54));
+    sequence(f, "random::Pcg32::from_seed", &[7, 0], Pcg32::from_seed(7));
+    word_map(f, "random::hash32", hash32);
+    word_map(f, "random::hash32_pair", |u| hash32_pair(u, !u));
+}
+
+/// Writes every record as a line (`record\n`) to `w`.
+///
+/// # Errors
+/// When `w` fails.
+pub fn write_lines(w: &mut dyn fmt::Write) -> fmt::Result {
+    let mut result = Ok(());
+    for_each_record(&mut |r| {
+        if result.is_ok() {
+            result = writeln!(w, "{r}");
+        }
+    });
+    result
+}
+
+fn bary_words(b: Barycentric) -> [u32; 3] {
+    b.to_bits()
+}
+
+fn split(x: u64) -> [u32; 2] {
+    [(x >> 32) as u32, x as u32]
+}
+
+fn bary64_words(b: Barycentric64) -> [u32; 6] {
+    let [b0, b1, b2] = b.to_bits().map(split);
+    [b0[0], b0[1], b1[0], b1[1], b2[0], b2[1]]
+}
+
+/// 64-bit samples: each 32-bit sample in the high half, a scrambled copy below.
+fn samples_64() -> impl Iterator<Item = u64> {
+    SAMPLES
+        .iter()
+        .map(|&u| (u64::from(u) << 32) | u64::from(hash32(u)))
+}
+
+fn mapping(f: &mut dyn FnMut(&Record<'_>), name: &'static str, map: fn(u32) -> Barycentric) {
+    for &u in &SAMPLES {
+        f(&Record {
+            name,
+            input: &[u],
+            output: &bary_words(map(u)),
+        });
+    }
+}
+
+/// The inverse at every forward image of [`SAMPLES`] (a round trip), then at points
+/// that are no centroid: raw words from `Pcg32::new(1, 1)` halved so that they lie in
+/// the triangle.
+fn inverse(
+    f: &mut dyn FnMut(&Record<'_>),
+    name: &'static str,
+    forward: fn(u32) -> Barycentric,
+    inverse: fn(Barycentric) -> u32,
+) {
+    let mut emit = |b: Barycentric| {
+        f(&Record {
+            name,
+            input: &bary_words(b),
+            output: &[inverse(b)],
+        });
+    };
+    for &u in &SAMPLES {
+        emit(forward(u));
+    }
+    let mut rng = Pcg32::new(1, 1);
+    for _ in 0..SAMPLES.len() {
+        let b0 = rng.next_u32() >> 1;
+        let b1 = rng.next_u32() >> 1;
+        if let Some(b) = Barycentric::from_bits(b0, b1, b0.wrapping_add(b1).wrapping_neg()) {
+            emit(b);
+        }
+    }
+}
+
+/// 2-D samples: [`SAMPLES`] paired with a permutation of themselves (no pair equal).
+fn samples_2d() -> impl Iterator<Item = [u32; 2]> {
+    (0..SAMPLES.len()).map(|i| {
+        let j = (7 * i + 3) % SAMPLES.len();
+        [
+            SAMPLES.get(i).copied().unwrap_or(0),
+            SAMPLES.get(j).copied().unwrap_or(0),
+        ]
+    })
+}
+
+fn mapping_2d(
+    f: &mut dyn FnMut(&Record<'_>),
+    name: &'static str,
+    map: fn([u32; 2]) -> Barycentric,
+) {
+    for u in samples_2d() {
+        f(&Record {
+            name,
+            input: &u,
+            output: &bary_words(map(u)),
+        });
+    }
+}
+
+/// The inverse of a 2-D mapping at the forward images of the 2-D samples.
+fn inverse_2d(
+    f: &mut dyn FnMut(&Record<'_>),
+    name: &'static str,
+    forward: fn([u32; 2]) -> Barycentric,
+    inverse: fn(Barycentric) -> [u32; 2],
+) {
+    for u in samples_2d() {
+        let b = forward(u);
+        f(&Record {
+            name,
+            input: &bary_words(b),
+            output: &inverse(b),
+        });
+    }
+}
+
+/// An index-to-sample map (a sequence's point `i`) at indices `0..8` and at [`SAMPLES`].
+fn index_map<const N: usize>(
+    f: &mut dyn FnMut(&Record<'_>),
+    name: &'static str,
+    map: impl Fn(u32) -> [u32; N],
+) {
+    for i in (0..8).chain(SAMPLES) {
+        f(&Record {
+            name,
+            input: &[i],
+            output: &map(i),
+        });
+    }
+}
+
+fn mapping_64(f: &mut dyn FnMut(&Record<'_>), name: &'static str, map: fn(u64) -> Barycentric64) {
+    for u in samples_64() {
+        f(&Record {
+            name,
+            input: &split(u),
+            output: &bary64_words(map(u)),
+        });
+    }
+}
+
+fn inverse_64(
+    f: &mut dyn FnMut(&Record<'_>),
+    name: &'static str,
+    forward: fn(u64) -> Barycentric64,
+    inverse: fn(Barycentric64) -> u64,
+) {
+    for u in samples_64() {
+        let b = forward(u);
+        f(&Record {
+            name,
+            input: &bary64_words(b),
+            output: &split(inverse(b)),
+        });
+    }
+}
+
+fn mapping_f32(f: &mut dyn FnMut(&Record<'_>), name: &'static str, map: fn(f32) -> [f32; 3]) {
+    for &u in &SAMPLES_F32 {
+        f(&Record {
+            name,
+            input: &[u.to_bits()],
+            output: &map(u).map(f32::to_bits),
+        });
+    }
+}
+
+/// The `f32` inverse at the forward images of [`SAMPLES_F32`] (`b0`, `b1` in, the
+/// sample out).
+fn inverse_f32(
+    f: &mut dyn FnMut(&Record<'_>),
+    name: &'static str,
+    forward: fn(f32) -> [f32; 3],
+    inverse: fn(f32, f32) -> f32,
+) {
+    for &u in &SAMPLES_F32 {
+        let [b0, b1, _] = forward(u);
+        f(&Record {
+            name,
+            input: &[b0.to_bits(), b1.to_bits()],
+            output: &[inverse(b0, b1).to_bits()],
+        });
+    }
+}
+
+/// The first [`SEQUENCE_LEN`] outputs of a generator; `seed` names its parameters
+/// (64-bit ones as two words, low first).
+fn sequence(
+    f: &mut dyn FnMut(&Record<'_>),
+    name: &'static str,
+    seed: &[u32],
+    generator: impl Iterator<Item = u32>,
+) {
+    let mut out = [0u32; SEQUENCE_LEN];
+    for (slot, value) in out.iter_mut().zip(generator) {
+        *slot = value;
+    }
+    f(&Record {
+        name,
+        input: seed,
+        output: &out,
+    });
+}
+
+fn word_map(f: &mut dyn FnMut(&Record<'_>), name: &'static str, map: impl Fn(u32) -> u32) {
+    for &u in &SAMPLES {
+        f(&Record {
+            name,
+            input: &[u],
+            output: &[map(u)],
+        });
+    }
+}
+
+/// A [`fmt::Write`] sink that compares everything written to it with an expected text
+/// (the golden file embedded in a firmware image), so a target can tell pass or fail
+/// on its own.
+#[derive(Debug)]
+pub struct Compare<'a> {
+    rest: &'a str,
+    mismatch: bool,
+    lines: u32,
+}
+
+impl<'a> Compare<'a> {
+    /// A comparer against `expected`.
+    #[must_use]
+    pub const fn new(expected: &'a str) -> Self {
+        Self {
+            rest: expected,
+            mismatch: false,
+            lines: 0,
+        }
+    }
+
+    /// `true` when everything written so far equals the whole expected text.
+    #[must_use]
+    pub fn matches(&self) -> bool {
+        !self.mismatch && self.rest.is_empty()
+    }
+
+    /// The number of lines that matched before the first difference.
+    #[must_use]
+    pub const fn matching_lines(&self) -> u32 {
+        self.lines
+    }
+}
+
+impl fmt::Write for Compare<'_> {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        if self.mismatch {
+            return Ok(());
+        }
+        match self.rest.strip_prefix(s) {
+            Some(rest) => {
+                self.rest = rest;
+                self.lines += s.matches('\n').count() as u32;
+            }
+            None => self.mismatch = true,
+        }
+        Ok(())
+    }
+}
