@@ -1,8 +1,8 @@
 //! `report`: the seed's figures and its variance experiment, reproduced and extended.
 //!
 //! ```text
-//! cargo run --release --example report              # the full report (about 80 s of CPU)
-//! cargo run --release --example report -- --quick   # the CI version (about 5 s of CPU)
+//! cargo run --release -p trisample-lab --example report              # the full report (about 80 s of CPU)
+//! cargo run --release -p trisample-lab --example report -- --quick   # the CI version (about 5 s of CPU)
 //! ```
 //!
 //! Everything is written to `target/report/` (or `--out DIR`): the figures (SVG), the
@@ -38,7 +38,8 @@ struct Args {
 
 fn parse_args() -> Result<Args, String> {
     let target = std::env::var_os("CARGO_TARGET_DIR").map_or_else(
-        || PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target"),
+        // The workspace's target directory (lab/ is a member of the root workspace).
+        || PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target"),
         PathBuf::from,
     );
     let mut args = Args {

@@ -2,8 +2,9 @@
 //! generators (point sets and their randomizations), one table line each.
 //!
 //! Nothing here re-implements a mapping or a generator: every entry calls
-//! `trisample`. A piece the library does not have yet is simply not in the tables (the
-//! README lists what was left out), so a new piece is one line to add.
+//! `trisample`. A piece the library does not have yet is simply not in the tables
+//! (`docs/report.md`, "Limits of this report", lists what was left out), so a new piece
+//! is one line to add.
 
 use trisample::Barycentric;
 use trisample::generators::blue_noise::{blue_noise_offset, white_noise_offset};

@@ -3,8 +3,8 @@
 //! generation are excluded. Counts are exact and repeatable, unlike times on a shared VM.
 //!
 //! ```text
-//! cargo bench --bench instructions           # all cases (needs valgrind; ~1 minute)
-//! cargo bench --bench instructions -- basu   # the cases whose name contains `basu`
+//! cargo bench -p trisample-lab --bench instructions           # all cases (needs valgrind; ~1 minute)
+//! cargo bench -p trisample-lab --bench instructions -- basu   # the cases whose name contains `basu`
 //! ```
 //!
 //! Without valgrind it runs every case once natively (a smoke test) and says so.

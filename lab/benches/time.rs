@@ -8,8 +8,8 @@
 //! printed beside it.
 //!
 //! ```text
-//! cargo bench --bench time                 # everything (about a minute)
-//! cargo bench --bench time -- basu_owen    # a subset (the table lists what ran)
+//! cargo bench -p trisample-lab --bench time                 # everything (about a minute)
+//! cargo bench -p trisample-lab --bench time -- basu_owen    # a subset (the table lists what ran)
 //! ```
 
 mod common;

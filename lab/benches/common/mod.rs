@@ -1,6 +1,6 @@
 //! What both harnesses measure: the same inputs, the same cases, one list.
 //!
-//! `benches/time.rs` times every case with criterion; `benches/instructions.rs` counts the
+//! `lab/benches/time.rs` times every case with criterion; `benches/instructions.rs` counts the
 //! instructions of every case under callgrind. A case is a non-inlined function over a
 //! batch of [`N`] black-boxed inputs, so both harnesses see exactly the same code.
 //!

@@ -1,8 +1,8 @@
 //! Rough generation times for pmj02 / pmj02bn, and a stack-use probe.
 //!
 //! ```text
-//! cargo run --release --example pmj_timing            # times for 4,096 and 65,536 points
-//! cargo run --release --example pmj_timing -- --stack 8192   # 65,536 pmj02bn in an 8 KiB thread
+//! cargo run --release -p trisample-lab --example pmj_timing            # times for 4,096 and 65,536 points
+//! cargo run --release -p trisample-lab --example pmj_timing -- --stack 8192   # 65,536 pmj02bn in an 8 KiB thread
 //! ```
 //!
 //! Not a benchmark (those live with the speed work): one process, best of 5 runs.
