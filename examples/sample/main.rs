@@ -7,10 +7,13 @@
 //! cargo run --release --example sample -- map spherical --tri "1 0 0 0 1 0 0 0 1" < u0 u1 → x y z
 //! cargo run --release --example sample -- points vdc4 --count 16 --sets 2 --owen4
 //! cargo run --release --example sample -- throughput basu-owen [--count N]
+//! cargo run --release --example sample -- --help   # also `map --help`, `points --help`, …
 //! ```
 //!
 //! Input is read line by line from stdin. A malformed or out-of-range line stops the
-//! tool with `line N: <problem>` on stderr and exit status 1; usage errors exit with 2.
+//! tool with `line N: <problem>` on stderr and exit status 1. A usage error names what
+//! was wrong (and what was expected) on stderr and exits with status 2; `--help` (or
+//! `-h`) on any command prints its usage to stdout and exits with 0.
 //! Fixed-point values are printed as exact decimals (a 0.32 value has at most 32
 //! fractional digits), so the output can be parsed back without loss.
 
@@ -43,36 +46,60 @@ commands:
                        time the slice form over N generated inputs (default 2^20), print
                        `ns_per_sample X` last; mappings: basu-owen, basu-owen-f32, uniform,
                        uniform-f32, low-distortion, low-distortion-f32, arvo,
-                       spherical-basu-owen (both on the octant)";
+                       spherical-basu-owen (both on the octant)
+  help                 this text (also `--help` or `-h`, after any command)
+errors: a bad input line exits with status 1, a bad command line with status 2";
+
+/// The commands, in the order the usage lists them.
+const COMMANDS: &[&str] = &["map", "invert", "points", "throughput", "help"];
+
+/// What `map` and `invert` accept after the command.
+const MAPPINGS: &[&str] = &[
+    "basu-owen",
+    "uniform",
+    "low-distortion",
+    "spherical",
+    "spherical-basu-owen",
+];
+
+/// The mappings that read their triangle from `--tri`.
+const SPHERICAL: &[&str] = &["spherical", "spherical-basu-owen"];
+
+fn is_help(arg: &str) -> bool {
+    matches!(arg, "--help" | "-h")
+}
+
+/// A usage error: what was wrong, then where to read the usage; exit status 2.
+fn usage_error(message: &str, help: &str) -> ExitCode {
+    eprintln!("{message}\nrun `{help}` for the usage");
+    ExitCode::from(2)
+}
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let result = match args.as_slice() {
-        ["map", "basu-owen"] => basu_owen_cmd::map(),
-        ["invert", "basu-owen"] => basu_owen_cmd::invert(),
-        ["map", "uniform"] => mappings_cmd::map_planar(&mappings_cmd::UNIFORM),
-        ["map", "low-distortion"] => mappings_cmd::map_planar(&mappings_cmd::LOW_DISTORTION),
-        ["invert", "uniform"] => mappings_cmd::invert_planar(&mappings_cmd::UNIFORM),
-        ["invert", "low-distortion"] => mappings_cmd::invert_planar(&mappings_cmd::LOW_DISTORTION),
-        [
-            command @ ("map" | "invert"),
-            kind @ ("spherical" | "spherical-basu-owen"),
-            "--tri",
-            tri,
-        ] => {
-            let t = match mappings_cmd::parse_triangle(tri) {
-                Ok(t) => t,
-                Err(e) => {
-                    eprintln!("{e}\n{USAGE}");
-                    return ExitCode::from(2);
-                }
-            };
-            match (*command, *kind) {
-                ("map", "spherical") => mappings_cmd::map_spherical(&t),
-                ("map", _) => mappings_cmd::map_spherical_basu_owen(&t),
-                (_, "spherical") => mappings_cmd::invert_spherical(&t),
-                _ => mappings_cmd::invert_spherical_basu_owen(&t),
+        [] => {
+            return usage_error(
+                &format!(
+                    "sample: missing the command; expected one of: {}",
+                    COMMANDS.join(", ")
+                ),
+                "sample --help",
+            );
+        }
+        ["help" | "--help" | "-h", ..] => {
+            println!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        [command @ ("map" | "invert"), rest @ ..] => {
+            if rest.iter().any(|a| is_help(a)) || rest == ["help"] {
+                println!("{USAGE}");
+                return ExitCode::SUCCESS;
+            }
+            match map_or_invert(command, rest) {
+                Ok(result) => result,
+                Err(exit) => return exit,
             }
         }
         ["points", rest @ ..] => match points_cmd::run(rest) {
@@ -83,14 +110,26 @@ fn main() -> ExitCode {
                 return ExitCode::from(2);
             }
         },
-        ["throughput", rest @ ..] => throughput_cmd::run(rest),
-        ["help" | "--help" | "-h"] => {
-            println!("{USAGE}");
-            return ExitCode::SUCCESS;
+        ["throughput", rest @ ..] => {
+            if rest.iter().any(|a| is_help(a)) || rest == ["help"] {
+                println!("{}", throughput_cmd::USAGE);
+                return ExitCode::SUCCESS;
+            }
+            // Every error of `throughput` is about its arguments: a usage error.
+            if let Err(e) = throughput_cmd::run(rest) {
+                eprintln!("{e}");
+                return ExitCode::from(2);
+            }
+            Ok(())
         }
-        _ => {
-            eprintln!("{USAGE}");
-            return ExitCode::from(2);
+        [other, ..] => {
+            return usage_error(
+                &format!(
+                    "sample: unknown command '{other}'; expected one of: {}",
+                    COMMANDS.join(", ")
+                ),
+                "sample --help",
+            );
         }
     };
     match result {
@@ -100,4 +139,83 @@ fn main() -> ExitCode {
             ExitCode::from(1)
         }
     }
+}
+
+/// `map`/`invert` with what follows: runs the command, or returns the usage error's exit.
+fn map_or_invert(command: &str, rest: &[&str]) -> Result<Result<(), io::LineError>, ExitCode> {
+    let help = format!("sample {command} --help");
+    let expected = MAPPINGS.join(", ");
+    let Some((&mapping, options)) = rest.split_first() else {
+        return Err(usage_error(
+            &format!("{command}: missing the mapping; expected one of: {expected}"),
+            &help,
+        ));
+    };
+    if !MAPPINGS.contains(&mapping) {
+        return Err(usage_error(
+            &format!("{command}: unknown mapping '{mapping}'; expected one of: {expected}"),
+            &help,
+        ));
+    }
+    if !SPHERICAL.contains(&mapping) {
+        if let Some(extra) = options.first() {
+            return Err(usage_error(
+                &format!(
+                    "{command} {mapping}: unexpected argument '{extra}' (it takes no options; \
+                     the input is read from stdin)"
+                ),
+                &help,
+            ));
+        }
+        return Ok(match (command, mapping) {
+            ("map", "basu-owen") => basu_owen_cmd::map(),
+            ("invert", "basu-owen") => basu_owen_cmd::invert(),
+            ("map", "uniform") => mappings_cmd::map_planar(&mappings_cmd::UNIFORM),
+            ("map", _) => mappings_cmd::map_planar(&mappings_cmd::LOW_DISTORTION),
+            (_, "uniform") => mappings_cmd::invert_planar(&mappings_cmd::UNIFORM),
+            _ => mappings_cmd::invert_planar(&mappings_cmd::LOW_DISTORTION),
+        });
+    }
+    let tri = match options {
+        ["--tri", tri] => tri,
+        [] => {
+            return Err(usage_error(
+                &format!(
+                    "{command} {mapping}: missing --tri \"ax ay az bx by bz cx cy cz\" \
+                     (the triangle's three vertices)"
+                ),
+                &help,
+            ));
+        }
+        ["--tri"] => {
+            return Err(usage_error(
+                &format!(
+                    "{command} {mapping}: --tri needs a value, \"ax ay az bx by bz cx cy cz\""
+                ),
+                &help,
+            ));
+        }
+        ["--tri", _, extra, ..] => {
+            return Err(usage_error(
+                &format!("{command} {mapping}: unexpected argument '{extra}' after --tri"),
+                &help,
+            ));
+        }
+        [other, ..] => {
+            return Err(usage_error(
+                &format!("{command} {mapping}: unknown option '{other}'; expected --tri"),
+                &help,
+            ));
+        }
+    };
+    let t = match mappings_cmd::parse_triangle(tri) {
+        Ok(t) => t,
+        Err(e) => return Err(usage_error(&e, &help)),
+    };
+    Ok(match (command, mapping) {
+        ("map", "spherical") => mappings_cmd::map_spherical(&t),
+        ("map", _) => mappings_cmd::map_spherical_basu_owen(&t),
+        (_, "spherical") => mappings_cmd::invert_spherical(&t),
+        _ => mappings_cmd::invert_spherical_basu_owen(&t),
+    })
 }

@@ -26,7 +26,27 @@ randomizations (one at most; set k of K gets its own parameter, derived from the
   --xor    random digit scrambling
   --owen2  Owen scrambling, base 2
   --owen4  nested uniform scrambling, base 4
-values are u32 samples (u / 2^32); --sets defaults to 1, --seed to 0";
+values are u32 samples (u / 2^32); --sets defaults to 1, --seed to 0
+--seed needs something to seed: vdc2, vdc4 and sobol are deterministic, so there it
+takes --cp, --xor, --owen2 or --owen4 (not --pixel, whose offsets come from the tile)";
+
+/// Every generator name, in the order the usage lists them.
+pub const GENERATORS: &[&str] = &[
+    "vdc2",
+    "vdc4",
+    "stratified",
+    "random",
+    "sobol",
+    "pmj02",
+    "pmj02bn",
+    "stratified2d",
+    "random2d",
+    "lattice",
+];
+
+/// The generators whose points do not depend on the seed: only a seeded randomization
+/// (`--cp`, `--xor`, `--owen2`, `--owen4`) reads `--seed`.
+const DETERMINISTIC: &[&str] = &["vdc2", "vdc4", "sobol"];
 
 /// A bad command line (exit status 2) or a failure while writing (exit status 1).
 pub enum Error {
@@ -64,7 +84,12 @@ fn parse_number<T: std::str::FromStr>(flag: &str, value: Option<&&str>) -> Resul
 fn parse(args: &[&str]) -> Result<Options, Error> {
     let (generator, mut rest) = match args.split_first() {
         Some((g, rest)) if !g.starts_with("--") => (g.to_string(), rest),
-        _ => return Err(Error::Usage("missing the generator name".into())),
+        _ => {
+            return Err(Error::Usage(format!(
+                "missing the generator name; expected one of: {}",
+                GENERATORS.join(", ")
+            )));
+        }
     };
     let mut o = Options {
         generator,
@@ -132,6 +157,20 @@ fn parse(args: &[&str]) -> Result<Options, Error> {
     if o.sets == 0 {
         return Err(Error::Usage("--sets must be at least 1".into()));
     }
+    // A seed that nothing reads would silently print the seed-0 points: refuse it.
+    let seeded = o.kind.is_some() && o.pixel.is_none();
+    if DETERMINISTIC.contains(&o.generator.as_str()) && o.explicit.contains(&"--seed") && !seeded {
+        return Err(Error::Usage(format!(
+            "--seed has no effect on {}: the generator is deterministic{}; add --cp, --xor, \
+             --owen2 or --owen4 to randomize it with the seed, or drop --seed",
+            o.generator,
+            if o.pixel.is_some() {
+                " and --pixel reads the blue-noise tile, not the seed"
+            } else {
+                ""
+            }
+        )));
+    }
     Ok(o)
 }
 
@@ -180,7 +219,7 @@ fn write_error(e: std::io::Error) -> Error {
 }
 
 pub fn run(args: &[&str]) -> Result<(), Error> {
-    if matches!(args, ["--help" | "-h" | "help"]) {
+    if args.iter().any(|a| matches!(*a, "--help" | "-h")) || args == ["help"] {
         println!("{USAGE}");
         return Ok(());
     }
@@ -295,7 +334,10 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
             }
         }
         other => {
-            return Err(Error::Usage(format!("unknown generator `{other}`")));
+            return Err(Error::Usage(format!(
+                "unknown generator `{other}`; expected one of: {}",
+                GENERATORS.join(", ")
+            )));
         }
     }
     out.flush().map_err(write_error)

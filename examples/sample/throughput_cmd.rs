@@ -29,6 +29,12 @@ pub const MAPPINGS: &[&str] = &[
     "spherical-basu-owen",
 ];
 const DEFAULT_COUNT: usize = 1 << 20;
+/// What `throughput --help` prints.
+pub const USAGE: &str = "usage: sample throughput <mapping> [--count N]
+  time the library's slice form of <mapping> over N generated inputs (default 2^20, at
+  most 2^26), best of 7 runs; prints `mapping`, `count`, `best_of`, then `ns_per_sample X`
+mappings: basu-owen, basu-owen-f32, uniform, uniform-f32, low-distortion,
+  low-distortion-f32, arvo, spherical-basu-owen (the last two on the octant)";
 /// Enough for a stable figure, small enough to stay well inside the machine's memory.
 const MAX_COUNT: usize = 1 << 26;
 const REPEATS: usize = 7;

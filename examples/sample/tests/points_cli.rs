@@ -233,6 +233,22 @@ fn bad_arguments_are_explained_with_a_nonzero_exit() {
             "one randomization",
         ),
         (&["--count", "4"], "missing the generator"),
+        (&["nope", "--count", "4"], "expected one of: vdc2, vdc4"),
+        // A seed that nothing would read is refused, not silently ignored.
+        (
+            &["sobol", "--count", "4", "--seed", "5"],
+            "--seed has no effect on sobol",
+        ),
+        (
+            &["vdc4", "--count", "4", "--seed", "0"],
+            "--seed has no effect on vdc4",
+        ),
+        (&["vdc2", "--count", "4", "--seed", "1"], "add --cp, --xor"),
+        (
+            &["vdc4", "--count", "4", "--pixel", "1,2", "--seed", "3"],
+            "--pixel reads the blue-noise tile",
+        ),
+        (&["lattice", "--count", "4", "--seed", "3"], "only --count"),
     ] {
         let out = run(args);
         let err = String::from_utf8_lossy(&out.stderr);
@@ -240,4 +256,34 @@ fn bad_arguments_are_explained_with_a_nonzero_exit() {
         assert!(err.contains(needle), "{args:?}: {err}");
         assert!(out.stdout.is_empty(), "{args:?}");
     }
+}
+
+#[cfg_attr(miri, ignore = "spawns a process")]
+#[test]
+fn seeds_are_accepted_wherever_something_reads_them() {
+    // A randomization of a deterministic generator, and the seeded generators.
+    for g in ["vdc4", "sobol"] {
+        let a = lines(&[g, "--count", "4", "--seed", "5", "--xor"]);
+        let b = lines(&[g, "--count", "4", "--seed", "6", "--xor"]);
+        assert_ne!(a, b, "{g}: the seed must change the points");
+    }
+    for g in ["stratified", "random", "pmj02", "stratified2d", "random2d"] {
+        let a = lines(&[g, "--count", "4", "--seed", "5"]);
+        let b = lines(&[g, "--count", "4", "--seed", "6"]);
+        assert_ne!(a, b, "{g}: the seed must change the points");
+    }
+    // With --pixel the seed still seeds a random generator's own points.
+    assert_eq!(
+        lines(&[
+            "stratified",
+            "--count",
+            "4",
+            "--seed",
+            "5",
+            "--pixel",
+            "1,2"
+        ])
+        .len(),
+        4
+    );
 }

@@ -110,3 +110,74 @@ fn malformed_lines_are_reported_with_their_number_and_a_failure_status() {
     assert_eq!(usage.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&usage.stderr).contains("usage"));
 }
+
+#[cfg_attr(miri, ignore = "spawns a process")]
+#[test]
+fn usage_errors_name_what_was_wrong_and_exit_2() {
+    let mappings = "basu-owen, uniform, low-distortion, spherical, spherical-basu-owen";
+    let tri = "1 0 0 0 1 0 0 0 1";
+    for (args, needle) in [
+        (&[][..], "missing the command; expected one of: map, invert"),
+        (
+            &["frob"],
+            "unknown command 'frob'; expected one of: map, invert",
+        ),
+        (
+            &["map"],
+            "map: missing the mapping; expected one of: basu-owen",
+        ),
+        (&["invert"], "invert: missing the mapping"),
+        (
+            &["map", "basu"],
+            &*format!("map: unknown mapping 'basu'; expected one of: {mappings}"),
+        ),
+        (&["invert", "unifrom"], "invert: unknown mapping 'unifrom'"),
+        (
+            &["map", "basu-owen", "--count", "4"],
+            "map basu-owen: unexpected argument '--count'",
+        ),
+        (&["map", "spherical"], "map spherical: missing --tri"),
+        (&["invert", "spherical", "--tri"], "--tri needs a value"),
+        (
+            &["map", "spherical-basu-owen", "--tri", tri, "x"],
+            "unexpected argument 'x' after --tri",
+        ),
+        (&["map", "spherical", "--tr", tri], "unknown option '--tr'"),
+    ] {
+        let out = run(args, "");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        // The reason comes first, and the usage is one command away, not 20 lines.
+        assert!(stderr.lines().count() <= 2, "{args:?}: {stderr}");
+        assert!(
+            stderr.contains("--help` for the usage"),
+            "{args:?}: {stderr}"
+        );
+        assert!(out.stdout.is_empty(), "{args:?}");
+    }
+}
+
+#[cfg_attr(miri, ignore = "spawns a process")]
+#[test]
+fn help_exits_0_on_every_command() {
+    for args in [
+        &["--help"][..],
+        &["-h"],
+        &["help"],
+        &["map", "--help"],
+        &["invert", "-h"],
+        &["map", "basu-owen", "--help"],
+        &["map", "spherical", "--help"],
+        &["points", "--help"],
+        &["points", "vdc4", "--count", "4", "--help"],
+        &["throughput", "--help"],
+        &["throughput", "basu-owen", "-h"],
+    ] {
+        let out = run(args, "");
+        assert!(out.status.success(), "{args:?}: {out:?}");
+        let stdout = String::from_utf8(out.stdout).unwrap();
+        assert!(stdout.starts_with("usage: sample"), "{args:?}: {stdout}");
+        assert!(out.stderr.is_empty(), "{args:?}");
+    }
+}

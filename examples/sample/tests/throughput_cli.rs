@@ -40,6 +40,7 @@ fn bad_arguments_fail_with_a_message() {
     for args in [
         &["throughput"][..],
         &["throughput", "no-such-mapping"],
+        &["throughput", "basu-owen", "--cuont", "5"],
         &["throughput", "basu-owen", "--count"],
         &["throughput", "basu-owen", "--count", "0"],
         &["throughput", "basu-owen", "--count", "-3"],
@@ -48,7 +49,7 @@ fn bad_arguments_fail_with_a_message() {
         &["throughput", "basu-owen", "--count", "5", "extra"],
     ] {
         let out = run(args);
-        assert!(!out.status.success(), "{args:?} succeeded");
+        assert_eq!(out.status.code(), Some(2), "{args:?}: a usage error");
         let stderr = String::from_utf8(out.stderr).unwrap();
         assert!(stderr.starts_with("throughput: "), "{args:?}: `{stderr}`");
         assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
