@@ -2,7 +2,7 @@
 # Install what the target checks (40-targets.sh) need: rustup targets and llvm-tools,
 # QEMU for Arm and RISC-V, Chromium, and the cargo tools defmt-print and cargo-hack.
 # Idempotent and quiet when everything is there; apt-get update only when a package is
-# missing. Fresh machine: about 4 minutes (see README, "Proof on real targets").
+# missing. Fresh machine: about 4 minutes (see docs/platforms.md).
 set -euo pipefail
 
 installed_targets=$(rustup target list --installed)

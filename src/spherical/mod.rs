@@ -6,7 +6,7 @@
 //! | item | what |
 //! |---|---|
 //! | [`SphericalTriangle::new`] | three directions (any length) → a triangle, or [`SphericalTriangleError`] |
-//! | [`solid_angle`], [`SphericalTriangle::solid_angle`] | Van Oosterom–Strackee, `2·atan2(|a·(b×c)|, 1 + a·b + b·c + c·a)` |
+//! | [`solid_angle`], [`SphericalTriangle::solid_angle`] | Van Oosterom–Strackee, `2·atan2(\|a·(b×c)\|, 1 + a·b + b·c + c·a)` |
 //! | [`SphericalTriangle::sample`] / [`invert`](SphericalTriangle::invert) / [`pdf`](SphericalTriangle::pdf) | Arvo's map `[f32; 2]` ↔ unit direction, density `1/Ω` |
 //! | [`SphericalTriangle::sample_basu_owen`] / [`invert_basu_owen`](SphericalTriangle::invert_basu_owen) | `u32` ↔ unit direction, equal-area Basu–Owen cells |
 //!
