@@ -106,8 +106,7 @@ fn main() -> ExitCode {
             Ok(()) => Ok(()),
             Err(points_cmd::Error::Run(e)) => Err(e),
             Err(points_cmd::Error::Usage(message)) => {
-                eprintln!("points: {message}\n{}", points_cmd::USAGE);
-                return ExitCode::from(2);
+                return usage_error(&format!("points: {message}"), "sample points --help");
             }
         },
         ["throughput", rest @ ..] => {
@@ -117,8 +116,7 @@ fn main() -> ExitCode {
             }
             // Every error of `throughput` is about its arguments: a usage error.
             if let Err(e) = throughput_cmd::run(rest) {
-                eprintln!("{e}");
-                return ExitCode::from(2);
+                return usage_error(&e.to_string(), "sample throughput --help");
             }
             Ok(())
         }

@@ -169,7 +169,7 @@ fn f32_loop(pairs: &[[f32; 2]], out: &mut [[f32; 3]], map: impl Fn([f32; 2]) -> 
 
 fn unknown(mapping: &str) -> LineError {
     usage_error(format!(
-        "throughput: unknown mapping `{mapping}` (known: {})",
+        "throughput: unknown mapping '{mapping}'; expected one of: {}",
         MAPPINGS.join(", ")
     ))
 }

@@ -254,6 +254,7 @@ fn bad_arguments_are_explained_with_a_nonzero_exit() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(err.contains("sample points --help"), "{args:?}: {err}");
         assert!(out.stdout.is_empty(), "{args:?}");
     }
 }
