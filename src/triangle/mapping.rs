@@ -6,7 +6,7 @@
 //! |---|---|---|---|
 //! | [`BasuOwen`] | `u32` | [`Barycentric`] | [`basu_owen::sample`], [`basu_owen::invert`] |
 //! | [`BasuOwen64`] | `u64` | [`Barycentric64`] | [`basu_owen::sample_64`], [`basu_owen::invert_64`] |
-//! | [`SquareRoot`] | `[u32; 2]` | [`Barycentric`] | [`uniform::sample`], [`uniform::invert`] |
+//! | [`SquareRoot`] | `[u32; 2]` | [`Barycentric`] | [`square_root::sample`], [`square_root::invert`] |
 //! | [`LowDistortion`] | `[u32; 2]` | [`Barycentric`] | [`low_distortion::sample`], [`low_distortion::invert`] |
 //!
 //! ```
@@ -30,7 +30,7 @@
 //! # Ok::<(), trisample::LengthMismatch>(())
 //! ```
 
-use super::{basu_owen, low_distortion, uniform};
+use super::{basu_owen, low_distortion, square_root};
 use crate::barycentric::{Barycentric, Barycentric64};
 use crate::batch::{LengthMismatch, map_slice};
 
@@ -90,7 +90,7 @@ pub struct BasuOwen;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct BasuOwen64;
 
-/// The traditional square-root map: [`uniform::sample`] / [`uniform::invert`].
+/// The traditional square-root map: [`square_root::sample`] / [`square_root::invert`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct SquareRoot;
 
@@ -120,7 +120,7 @@ macro_rules! mapping {
 mapping! {
     BasuOwen: u32 => Barycentric, "basu-owen", basu_owen::sample, basu_owen::invert;
     BasuOwen64: u64 => Barycentric64, "basu-owen-64", basu_owen::sample_64, basu_owen::invert_64;
-    SquareRoot: [u32; 2] => Barycentric, "uniform", uniform::sample, uniform::invert;
+    SquareRoot: [u32; 2] => Barycentric, "uniform", square_root::sample, square_root::invert;
     LowDistortion: [u32; 2] => Barycentric, "low-distortion", low_distortion::sample, low_distortion::invert;
 }
 

@@ -4,9 +4,13 @@
 pub mod basu_owen;
 pub mod low_distortion;
 pub mod mapping;
-pub mod uniform;
+pub mod square_root;
 pub mod vertices;
 pub mod world;
+
+/// The square-root map under its first name: all three maps are uniform, so the module
+/// is now [`square_root`]; this name stays for existing code.
+pub use square_root as uniform;
 
 /// The density of a uniform distribution over the reference triangle with respect to
 /// area in `(b0, b1)`: `1 / area = 2`. Every planar mapping here is measure-preserving,
