@@ -266,6 +266,11 @@ proptest! {
     }
 
     #[test]
+    fn generators_share_fill_and_collect_heapless(seed: u64, count: u8, out_len: u8) {
+        generators::generator_shape(seed, count, out_len);
+    }
+
+    #[test]
     fn world_triangles_from_any_vertices(
         t in prop::array::uniform3(prop::array::uniform3(word())),
         nice in prop::array::uniform3(prop::array::uniform3(-100.0f32..100.0)),

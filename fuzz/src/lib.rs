@@ -209,6 +209,8 @@ pub enum Generators {
     CollectHeapless(Vec<u32>),
     BlueNoise(u32, u32, u32, u32, u8),
     RotatedLattice(u32),
+    /// `Generator::fill` / `collect_heapless` (the shape every generator shares).
+    Shape(u64, u8, u8),
 }
 
 impl Generators {
@@ -251,6 +253,7 @@ impl Generators {
             Self::CollectHeapless(items) => generators::collect(items),
             &Self::BlueNoise(x, y, dim, seed, len) => generators::blue_noise(x, y, dim, seed, len),
             &Self::RotatedLattice(count) => generators::lattice(count),
+            &Self::Shape(seed, count, out_len) => generators::generator_shape(seed, count, out_len),
         }
     }
 }

@@ -14,8 +14,28 @@
 //! - **Streams** ([`stratified::Random1d`], [`stratified::Random2d`]): independent
 //!   random samples from [`random::Pcg32`].
 //!
-//! [`collect_heapless`] turns any of these iterators into a `heapless::Vec` whose
-//! capacity is in its type, with an error instead of a panic when it is too small.
+//! **One shape for all of them:** construct, then use it as an `Iterator`, and through
+//! the [`Generator`] trait (implemented for every iterator) `fill(&mut out)?` writes the
+//! next points into a caller's buffer and `collect_heapless::<N>()?` gathers them into a
+//! `heapless::Vec` whose capacity is in its type. Errors are [`GeneratorError`], which
+//! converts into the crate's [`Error`](crate::Error).
+//!
+//! ```
+//! use trisample::generators::Generator;
+//! use trisample::generators::radical_inverse::VanDerCorput4;
+//! use trisample::generators::random::Pcg32;
+//! use trisample::generators::stratified::{Random1d, Stratified2d};
+//! use trisample::generators::Sequence;
+//!
+//! let mut buffer = [0u32; 16];
+//! VanDerCorput4::new().iter_from(0).fill(&mut buffer)?;
+//! Random1d(Pcg32::from_seed(7)).fill(&mut buffer)?;
+//! let strata = Stratified2d::new(Pcg32::from_seed(7), 4, 4).collect_heapless::<16>()?;
+//! assert_eq!(strata.len(), 16);
+//! // Too small a capacity is an error, not a panic.
+//! assert!(Stratified2d::new(Pcg32::from_seed(7), 4, 4).collect_heapless::<15>().is_err());
+//! # Ok::<(), trisample::Error>(())
+//! ```
 //! Randomizations (Cranley–Patterson, XOR, Owen in base 2 and base 4) are in
 //! [`scramble`].
 
@@ -99,7 +119,8 @@ pub trait Sequence: Copy {
     }
 
     /// The first `count` points in a `heapless::Vec` of capacity `N`;
-    /// [`GeneratorError::CapacityExceeded`] if `count > N`.
+    /// [`GeneratorError::CapacityExceeded`] if `count > N`. (Equivalent to
+    /// `self.iter_from(0).take(count).collect_heapless::<N>()` with [`Generator`].)
     fn first<const N: usize>(
         &self,
         count: u32,
@@ -141,6 +162,36 @@ impl<S: Sequence> Iterator for SequenceIter<S> {
         )
     }
 }
+
+/// What every generator can do, written once for every iterator: fill a caller's buffer
+/// and collect into a `heapless::Vec` (see the [module docs](self)).
+pub trait Generator: Iterator + Sized {
+    /// Writes the next `out.len()` points into `out`.
+    ///
+    /// # Errors
+    /// [`GeneratorError::IndexOverflow`] when the generator ends before `out` is full
+    /// (a sequence past index `u32::MAX`, a point set of fewer points); the points it
+    /// did yield are in `out`'s first elements then.
+    fn fill(&mut self, out: &mut [Self::Item]) -> Result<(), GeneratorError> {
+        for o in out.iter_mut() {
+            *o = self.next().ok_or(GeneratorError::IndexOverflow)?;
+        }
+        Ok(())
+    }
+
+    /// Every remaining point in a `heapless::Vec` of capacity `N` (an endless
+    /// generator must be limited with `take` first): [`collect_heapless`].
+    ///
+    /// # Errors
+    /// [`GeneratorError::CapacityExceeded`] if there are more than `N`.
+    fn collect_heapless<const N: usize>(
+        self,
+    ) -> Result<heapless::Vec<Self::Item, N>, GeneratorError> {
+        collect_heapless(self)
+    }
+}
+
+impl<I: Iterator> Generator for I {}
 
 /// Collects an iterator into a `heapless::Vec` of capacity `N`, or
 /// [`GeneratorError::CapacityExceeded`] if it yields more than `N` items (so an

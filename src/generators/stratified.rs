@@ -153,18 +153,10 @@ impl Iterator for Stratified2d {
     }
 }
 
-/// Independent uniform 1-D samples: the raw outputs of a [`Pcg32`] (endless).
+/// Independent uniform 1-D samples: the raw outputs of a [`Pcg32`] (endless; fill a
+/// buffer with [`Generator::fill`](super::Generator::fill), which never fails here).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Random1d(pub Pcg32);
-
-impl Random1d {
-    /// Fills `out` with the next `out.len()` samples.
-    pub fn fill(&mut self, out: &mut [u32]) {
-        for o in out.iter_mut() {
-            *o = self.0.next_u32();
-        }
-    }
-}
 
 impl Iterator for Random1d {
     type Item = u32;
@@ -174,18 +166,10 @@ impl Iterator for Random1d {
     }
 }
 
-/// Independent uniform 2-D samples: consecutive pairs of [`Pcg32`] outputs (endless).
+/// Independent uniform 2-D samples: consecutive pairs of [`Pcg32`] outputs (endless;
+/// [`Generator::fill`](super::Generator::fill) fills a buffer).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Random2d(pub Pcg32);
-
-impl Random2d {
-    /// Fills `out` with the next `out.len()` samples.
-    pub fn fill(&mut self, out: &mut [[u32; 2]]) {
-        for o in out.iter_mut() {
-            *o = [self.0.next_u32(), self.0.next_u32()];
-        }
-    }
-}
 
 impl Iterator for Random2d {
     type Item = [u32; 2];
@@ -199,6 +183,7 @@ impl Iterator for Random2d {
 mod tests {
     extern crate std;
     use super::*;
+    use crate::generators::Generator;
     use crate::generators::collect_heapless;
     use std::vec::Vec;
 
@@ -272,11 +257,11 @@ mod tests {
             Err(GeneratorError::LengthMismatch(_))
         ));
         let mut r = [0u32; 5];
-        Random1d(Pcg32::new(42, 54)).fill(&mut r);
+        Random1d(Pcg32::new(42, 54)).fill(&mut r).unwrap();
         // The PCG32 reference stream (see random.rs).
         assert_eq!(r[..2], [0xa15c02b7, 0x7b47f409]);
         let mut r2 = [[0u32; 2]; 2];
-        Random2d(Pcg32::new(42, 54)).fill(&mut r2);
+        Random2d(Pcg32::new(42, 54)).fill(&mut r2).unwrap();
         assert_eq!(r2, [[0xa15c02b7, 0x7b47f409], [0xba1d3330, 0x83d2f293]]);
         let v = collect_heapless::<_, 8>(Random1d(Pcg32::from_seed(1)).take(8)).unwrap();
         assert_eq!(v.len(), 8);

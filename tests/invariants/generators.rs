@@ -4,7 +4,7 @@ use trisample::LengthMismatch;
 use trisample::generators::pmj::{self, PmjError, Variant};
 use trisample::generators::random::{Pcg32, hash32, hash32_pair};
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
-use trisample::generators::{GeneratorError, collect_heapless};
+use trisample::generators::{Generator, GeneratorError, collect_heapless};
 
 /// PCG32 on any seed and stream: clones replay the same stream, the iterator is
 /// `next_u32`, `from_seed` is stream `0xda3e39cb94b95bdb`, and `next_below(bound)` is
@@ -147,12 +147,12 @@ pub fn random_streams(seed: u64, len: u8) {
     let len = usize::from(len);
     let words: Vec<u32> = Pcg32::from_seed(seed).take(2 * len).collect();
     let mut one = vec![0; len];
-    Random1d(Pcg32::from_seed(seed)).fill(&mut one);
+    Random1d(Pcg32::from_seed(seed)).fill(&mut one).unwrap();
     assert_eq!(one, words[..len]);
     let iter: Vec<u32> = Random1d(Pcg32::from_seed(seed)).take(len).collect();
     assert_eq!(iter, words[..len]);
     let mut two = vec![[0; 2]; len];
-    Random2d(Pcg32::from_seed(seed)).fill(&mut two);
+    Random2d(Pcg32::from_seed(seed)).fill(&mut two).unwrap();
     let pairs: Vec<[u32; 2]> = words.chunks(2).map(|c| [c[0], c[1]]).collect();
     assert_eq!(two, pairs);
     assert_eq!(
@@ -308,4 +308,27 @@ pub fn lattice(count: u32) {
     ];
     RotatedLattice::fill(&mut out).expect("supported count");
     assert_eq!(out, points);
+}
+
+/// `Generator::fill` and `Generator::collect_heapless` on any generator (here a
+/// stratified set of `count` points): `fill` is `Ok` exactly when the buffer is no
+/// longer than what is left, and writes the iterator's points in order (the ones it
+/// had on error); `collect_heapless::<8>` is `Ok` with every point iff `count ≤ 8`.
+pub fn generator_shape(seed: u64, count: u8, out_len: u8) {
+    let (count, out_len) = (u32::from(count % 17), usize::from(out_len % 20));
+    let make = || Stratified1d::new(Pcg32::from_seed(seed), count);
+    let all: Vec<u32> = make().collect();
+    assert_eq!(all.len(), count as usize);
+    let mut out = vec![u32::MAX; out_len];
+    let result = make().fill(&mut out);
+    let n = out_len.min(all.len());
+    assert_eq!(result.is_ok(), out_len <= all.len(), "{count} {out_len}");
+    if result.is_err() {
+        assert_eq!(result, Err(GeneratorError::IndexOverflow));
+    }
+    assert_eq!(out[..n], all[..n]);
+    match make().collect_heapless::<8>() {
+        Ok(v) => assert_eq!(v.as_slice(), all.as_slice()),
+        Err(e) => assert!(count > 8 && e == GeneratorError::CapacityExceeded),
+    }
 }

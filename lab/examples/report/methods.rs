@@ -7,6 +7,7 @@
 //! is one line to add.
 
 use trisample::Barycentric;
+use trisample::generators::Generator;
 use trisample::generators::blue_noise::{blue_noise_offset, white_noise_offset};
 use trisample::generators::pmj::{self, Variant};
 use trisample::generators::radical_inverse::{VanDerCorput2, VanDerCorput4};
@@ -272,13 +273,13 @@ fn stratified_1d(r: Rand, n: usize, out: &mut Vec<u32>) {
 fn random_1d(r: Rand, n: usize, out: &mut Vec<u32>) {
     out.clear();
     out.resize(n, 0);
-    stratified::Random1d(r.rng()).fill(out);
+    let _ = stratified::Random1d(r.rng()).fill(out); // endless: never an error
 }
 
 fn random_2d(r: Rand, n: usize, out: &mut Vec<[u32; 2]>) {
     out.clear();
     out.resize(n, [0, 0]);
-    stratified::Random2d(r.rng()).fill(out);
+    let _ = stratified::Random2d(r.rng()).fill(out); // endless: never an error
 }
 
 fn pmj(variant: Variant, r: Rand, n: usize, out: &mut Vec<[u32; 2]>) {

@@ -37,7 +37,7 @@ use trisample::generators::scramble::{
 };
 use trisample::generators::sobol::{Sobol02, sobol_dimension1, sobol02};
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
-use trisample::generators::{Sequence, collect_heapless};
+use trisample::generators::{Generator, Sequence, collect_heapless};
 use trisample::spherical::{SphericalTriangle, solid_angle};
 use trisample::triangle::mapping::{self, BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
 use trisample::{Error, FixedTriangle, Triangle, TriangleError};
@@ -283,10 +283,13 @@ fn exercise() {
     ));
     let mut r1 = Random1d(rng.clone());
     keep(r1.next());
-    r1.fill(any(&mut samples[..]));
+    keep(r1.fill(any(&mut samples[..])));
     let mut r2 = Random2d(rng.clone());
     keep(r2.next());
-    r2.fill(any(&mut pairs[..]));
+    keep(r2.fill(any(&mut pairs[..])));
+    keep(Stratified1d::new(rng.clone(), any(4)).fill(any(&mut samples[..])));
+    keep(Stratified2d::new(rng.clone(), any(2), any(2)).collect_heapless::<4>());
+    keep(VanDerCorput4::new().iter_from(any(0)).fill(any(&mut samples[..])));
 
     let variant = if any(false) {
         Variant::Pmj02Bn
