@@ -7,7 +7,7 @@
 //! is one line to add.
 
 use trisample::Barycentric;
-use trisample::generators::Generator;
+use trisample::generators::Generator as _;
 use trisample::generators::blue_noise::{blue_noise_offset, white_noise_offset};
 use trisample::generators::pmj::{self, Variant};
 use trisample::generators::radical_inverse::{VanDerCorput2, VanDerCorput4};
