@@ -1,7 +1,8 @@
 //! `trisample::bits`: the permutations against bit-by-bit definitions.
 
 use trisample::bits::{
-    unzip_u32, unzip_u64, xor_scan_down_u32, xor_scan_down_u64, zip_u32, zip_u64,
+    nonzero_u32, nonzero_u64, unzip_u32, unzip_u64, xor_scan_down_u32, xor_scan_down_u64, zip_u32,
+    zip_u64,
 };
 
 fn unzip_plain(x: u64, bits: u32) -> u64 {
@@ -32,4 +33,8 @@ pub fn permutations(x: u64) {
     assert_eq!(zip_u64(unzip_u64(x)), x);
     assert_eq!(unzip_u64(zip_u64(x)), x);
     assert_eq!(xor_scan_down_u64(x), suffix_parity_plain(x, 64));
+    // nonzero: the branch-free `[x != 0]` against the comparison.
+    assert_eq!(nonzero_u32(x32), u32::from(x32 != 0));
+    assert_eq!(nonzero_u64(x), u64::from(x != 0));
+    assert_eq!(nonzero_u64(x >> 63 << 63), x >> 63);
 }

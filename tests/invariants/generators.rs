@@ -289,6 +289,14 @@ pub fn lattice(count: u32) {
     }
     let count = count % 4097;
     let set = RotatedLattice::new(count).expect("supported count");
+    // The scale T (points are (X, Y) / T) grows with the count: a finer lattice.
+    if count > 0 && count < MAX_COUNT {
+        let next = RotatedLattice::new(count + 1).expect("supported count");
+        assert!(
+            set.scale_bits() > 0 && set.scale_bits() <= next.scale_bits(),
+            "{count}"
+        );
+    }
     assert_eq!(set.len(), count as usize);
     let points: Vec<_> = set.collect();
     assert_eq!(points.len(), count as usize);

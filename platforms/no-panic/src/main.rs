@@ -120,6 +120,8 @@ fn exercise() {
 
     // Bit permutations.
     keep((
+        bits::nonzero_u32(any(0)),
+        bits::nonzero_u64(any(0)),
         bits::unzip_u32(any(0)),
         bits::zip_u32(any(0)),
         bits::xor_scan_down_u32(any(0)),
@@ -215,6 +217,7 @@ fn exercise() {
         keep(t.sample::<SquareRoot>(any([0; 2])));
         keep(t.sample::<LowDistortion>(any([0; 2])));
         keep(t.invert::<BasuOwen>(any([0.0; 3])));
+        keep(t.barycentric::<Barycentric64>(any([0.0; 3])));
         keep(t.invert::<BasuOwen64>(any([0.0; 3])));
         keep(t.invert::<SquareRoot>(any([0.0; 3])));
         keep(t.invert::<LowDistortion>(any([0.0; 3])));
