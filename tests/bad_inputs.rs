@@ -62,7 +62,7 @@ fn f32_forms_map_nan_and_infinities_to_finite_points() {
                 .iter()
                 .all(|c| c.is_finite() && *c > 0.0)
         );
-        assert!((0.0..1.0).contains(&basu_owen::invert_f32(x, x)));
+        assert!((0.0..1.0).contains(&basu_owen::invert_f32([x, x, x])));
         for &y in &odd {
             for out in [
                 uniform::sample_f32([x, y]),

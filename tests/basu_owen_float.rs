@@ -133,8 +133,7 @@ fn every_special_f32_gives_a_point_inside_the_triangle() {
 fn invert_f32_returns_the_sample_of_the_cell() {
     for u in (0..u32::MAX).step_by(if cfg!(miri) { 1 << 28 } else { 40_009 }) {
         let u = u & !0xFF; // representable exactly as f32
-        let [b0, b1, _] = basu_owen::sample_f32(trisample::sample_to_f32(u));
-        let back = basu_owen::invert_f32(b0, b1);
+        let back = basu_owen::invert_f32(basu_owen::sample_f32(trisample::sample_to_f32(u)));
         // The f32 centroid is within 2^-24 of the exact one, far inside the cell (its
         // centroid is at least 2^-16/3 from every edge), so the inverse finds u itself.
         assert_eq!(sample_from_f32(back), u, "u = {u:#x}");

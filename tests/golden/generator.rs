@@ -310,14 +310,15 @@ fn inverse_f32(
     f: &mut dyn FnMut(&Record<'_>),
     name: &'static str,
     forward: fn(f32) -> [f32; 3],
-    inverse: fn(f32, f32) -> f32,
+    inverse: fn([f32; 3]) -> f32,
 ) {
     for &u in &SAMPLES_F32 {
         let [b0, b1, _] = forward(u);
         f(&Record {
             name,
             input: &[b0.to_bits(), b1.to_bits()],
-            output: &[inverse(b0, b1).to_bits()],
+            // b2 does not enter the inverse: the record keeps its two inputs.
+            output: &[inverse([b0, b1, 1.0 - b0 - b1]).to_bits()],
         });
     }
 }

@@ -87,7 +87,7 @@ pub fn sample_f32(bits: u32) {
     );
     // The f32 round trip: the point falls back into the cell it came from.
     assert_eq!(
-        basu_owen::invert_f32(got[0], got[1]),
+        basu_owen::invert_f32(got),
         sample_to_f32(sample_from_f32(u)),
         "u = {u:?}"
     );
@@ -118,7 +118,7 @@ pub fn barycentric_from_f32(bits0: u32, bits1: u32) -> Barycentric {
 pub fn invert_f32(bits0: u32, bits1: u32) {
     let (f0, f1) = (f32::from_bits(bits0), f32::from_bits(bits1));
     let p = barycentric_from_f32(bits0, bits1);
-    let s = basu_owen::invert_f32(f0, f1);
+    let s = basu_owen::invert_f32([f0, f1, f32::NAN]); // b2 is not read
     assert!(
         s.is_finite() && (0.0..1.0).contains(&s),
         "({f0:?}, {f1:?}) -> {s}"

@@ -138,7 +138,7 @@ fn exercise() {
     keep(basu_owen::invert(p));
     keep(basu_owen::invert_64(p64));
     keep(basu_owen::sample_f32(any(0.0)));
-    keep(basu_owen::invert_f32(any(0.0), any(0.0)));
+    keep(basu_owen::invert_f32(any([0.0; 3])));
     keep(basu_owen::barycentric_from_f32(any(0.0), any(0.0)));
     keep(basu_owen::sample_64_f64(any(0.0)));
     keep(basu_owen::pdf(p));

@@ -71,7 +71,7 @@ pub unsafe extern "C" fn sample_f32(u: f32, out: *mut u32) {
 /// `basu_owen::invert_f32(b0, b1)`.
 #[unsafe(no_mangle)]
 pub extern "C" fn invert_f32(b0: f32, b1: f32) -> f32 {
-    basu_owen::invert_f32(b0, b1)
+    basu_owen::invert_f32([b0, b1, 1.0 - b0 - b1])
 }
 
 /// Point sets the page can draw, by number: 0 base-4 van der Corput, 1 `Pcg32` random

@@ -39,8 +39,9 @@ pub fn sample_64_f64(u: f64) -> [f64; 3] {
         .map(centroid_coordinate_to_f64)
 }
 
-/// The inverse of [`sample_f32`] for a point given by `f32` barycentrics `b0`, `b1`
-/// (`b2 = 1 - b0 - b1`): the sample, as `f32` in `[0, 1)`, whose level-16 cell
+/// The inverse of [`sample_f32`] for a point given by `f32` barycentrics
+/// `b = [b0, b1, b2]` (the shape of every family's `invert_f32`; `b2` is not read, it
+/// is implied by `b0` and `b1`): the sample, as `f32` in `[0, 1)`, whose level-16 cell
 /// contains the point (rounded down to a multiple of `2^-24`, the `f32` grid below one).
 ///
 /// `b0` and `b1` are clamped into `[0, 1]` (NaN counts as 0) and truncated to 0.32
@@ -48,8 +49,9 @@ pub fn sample_64_f64(u: f64) -> [f64; 3] {
 /// lowering `b1`, and a vertex (not representable in 0.32) is moved inside by `2^-32`.
 #[inline]
 #[must_use]
-pub fn invert_f32(b0: f32, b1: f32) -> f32 {
-    sample_to_f32(invert(barycentric_from_f32(b0, b1)))
+pub fn invert_f32(b: [f32; 3]) -> f32 {
+    // b2 is implied by b0 and b1 (the same shape as the other families' invert_f32).
+    sample_to_f32(invert(Barycentric::from_f32(b[0], b[1])))
 }
 
 /// `b0`, `b1` as `f32` to the nearest valid [`Barycentric`], with the total rules of
@@ -145,6 +147,6 @@ mod tests {
         );
         assert_eq!(barycentric_from_f32(-1.0, 1.0).to_bits(), [0, u32::MAX, 1]);
         // The sample of a point on that edge, not of the cell at vertex C.
-        assert_eq!(invert_f32(0.0, 0.5), invert_f32(1e-9, 0.5));
+        assert_eq!(invert_f32([0.0, 0.5, 0.5]), invert_f32([1e-9, 0.5, 0.5]));
     }
 }
