@@ -6,6 +6,19 @@
 //! and the parity of a run of digits ([`xor_scan_down_u32`]). Each function is a fixed
 //! sequence of shifts, masks and XORs (no loop, no branch, no table), and each is tested
 //! against a plain bit-by-bit version.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::bits::{nonzero_u32, unzip_u32, zip_u32};
+//!
+//! // unzip: even bits to the low half, odd bits to the high half; zip undoes it.
+//! assert_eq!(unzip_u32(0b01), 1);
+//! assert_eq!(unzip_u32(0b10), 1 << 16);
+//! assert_eq!(zip_u32(unzip_u32(0xdead_beef)), 0xdead_beef);
+//! // [x != 0] without a branch.
+//! assert_eq!((nonzero_u32(0), nonzero_u32(7)), (0, 1));
+//! ```
 
 macro_rules! bit_permutations {
     (@reverse $x:ident, [], [$(($shift:expr, $mask:expr)),*]) => {{

@@ -30,6 +30,19 @@
 //! `T² ≈ 2.34 N`, `|a - b√2| ≥ 1 / |a + b√2|` for integers gives `X/T, Y/T ≥ 1/(32 N)`
 //! (8 units of `2^-32` at `2^24`) and `1 - S/T ≥ 1/(180 N)` (1.4 units). Cost: `O(√N)` per bisection step (a count over
 //! the rows), about 128 steps, then `O(N)` for the points.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::generators::lattice::RotatedLattice;
+//!
+//! let points = RotatedLattice::new(16)?;
+//! assert_eq!(points.len(), 16);
+//! for b in points {
+//!     assert!(b.to_bits().iter().all(|&x| x > 0)); // strictly inside the triangle
+//! }
+//! # Ok::<(), trisample::generators::GeneratorError>(())
+//! ```
 
 use super::GeneratorError;
 use crate::Barycentric;

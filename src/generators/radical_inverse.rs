@@ -28,6 +28,21 @@
 //!
 //! Both maps are involutions on `u32` (reversing twice is the identity), so each
 //! inverse is the map itself; they are given their own names for readability.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::generators::Sequence;
+//! use trisample::generators::radical_inverse::{
+//!     VanDerCorput4, invert_van_der_corput_base4, van_der_corput_base4,
+//! };
+//!
+//! // The base-4 digits of the index, mirrored: 1 → 0.1₄ = 1/4, 4 = 10₄ → 0.01₄ = 1/16.
+//! assert_eq!(van_der_corput_base4(1), 1 << 30);
+//! assert_eq!(van_der_corput_base4(4), 1 << 28);
+//! assert_eq!(invert_van_der_corput_base4(1 << 28), 4);
+//! assert_eq!(VanDerCorput4::new().point(1), 1 << 30);
+//! ```
 
 use super::Sequence;
 use super::scramble::Randomization;

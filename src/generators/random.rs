@@ -2,6 +2,18 @@
 //!
 //! These are for baselines (independent random samples), for seeding the scrambles and
 //! for randomized constructions; they are not cryptographic.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::generators::random::{Pcg32, hash32};
+//!
+//! // The same seed gives the same stream on every target.
+//! let (mut a, mut b) = (Pcg32::from_seed(42), Pcg32::from_seed(42));
+//! assert_eq!(a.next_u32(), b.next_u32());
+//! assert!(a.next_below(10) < 10);
+//! assert_ne!(hash32(1), hash32(2));
+//! ```
 
 /// O'Neill's PCG32 (`pcg32`, XSH-RR output on a 64-bit LCG): small, fast, statistically
 /// sound and identical on every target.

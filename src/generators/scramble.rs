@@ -18,6 +18,24 @@
 //!
 //! [`Randomization`] bundles one of these with its parameter, so a generator can carry
 //! "how its points are randomized" as a value.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::generators::radical_inverse::van_der_corput_base4;
+//! use trisample::generators::scramble::{Randomization, cranley_patterson, owen_base4};
+//!
+//! // A Cranley–Patterson rotation adds an offset modulo one: 3/4 + 1/2 = 1/4.
+//! assert_eq!(cranley_patterson(3 << 30, 1 << 31), 1 << 30);
+//! // An Owen scramble permutes the cells of every level: 16 base-4 van der Corput points
+//! // keep one point in each sixteenth.
+//! let mut seen = [false; 16];
+//! for i in 0..16 {
+//!     seen[(owen_base4(van_der_corput_base4(i), 9) >> 28) as usize] = true;
+//! }
+//! assert!(seen.iter().all(|&s| s));
+//! assert_eq!(Randomization::Xor(0b11 << 30).apply(0), 0b11 << 30);
+//! ```
 
 use super::random::{hash32, hash32_pair};
 

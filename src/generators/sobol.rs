@@ -15,6 +15,20 @@
 //! `[a/2^i, (a+1)/2^i) × [b/2^j, (b+1)/2^j)` with `i + j = m` (a `(0, m, 2)`-net).
 //! Base-2 digit scrambles ([`Randomization::Xor`], [`Randomization::Owen2`]) keep that
 //! property; a Cranley–Patterson rotation and the base-4 scramble do not in general.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::generators::sobol::sobol02;
+//!
+//! // The first 4 points of the (0, 2)-sequence: one in each quadrant.
+//! let mut quadrants = [false; 4];
+//! for i in 0..4 {
+//!     let [x, y] = sobol02(i);
+//!     quadrants[((x >> 31) * 2 + (y >> 31)) as usize] = true;
+//! }
+//! assert!(quadrants.iter().all(|&q| q));
+//! ```
 
 use super::Sequence;
 use super::radical_inverse::van_der_corput_base2;

@@ -7,6 +7,18 @@
 //! endless. Every generator is an iterator and fills a caller's slice with the same
 //! values in the same order; the strata bounds use 64-bit integers, so the output is
 //! the same on every target for the same seed.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::generators::random::Pcg32;
+//! use trisample::generators::stratified::Stratified1d;
+//!
+//! // 4 jittered samples, in stratum order: one in each quarter of [0, 1).
+//! for (i, u) in Stratified1d::new(Pcg32::from_seed(1), 4).enumerate() {
+//!     assert_eq!((u >> 30) as usize, i);
+//! }
+//! ```
 
 use super::GeneratorError;
 use super::random::Pcg32;

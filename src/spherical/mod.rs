@@ -129,6 +129,26 @@
 //! and samples on the arc or point it collapses to (antipodal to within
 //! [`ANTIPODAL_MAX_CHORD`] counts as antipodal). A spherical triangle is always the
 //! smaller one, inside a hemisphere.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::spherical::SphericalTriangle;
+//!
+//! // The octant x, y, z ≥ 0, as seen from the origin: solid angle π/2.
+//! let t = SphericalTriangle::new([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0])?;
+//! assert!((t.solid_angle() - core::f32::consts::FRAC_PI_2).abs() < 1e-6);
+//! // Arvo's map: a 2-D sample to a unit direction, uniform in solid angle.
+//! let w = t.sample([0.25, 0.5]);
+//! assert!(w.iter().all(|&x| x > 0.0));
+//! assert_eq!(t.pdf(w), 1.0 / t.solid_angle());
+//! let u = t.invert(w);
+//! assert!((u[0] - 0.25).abs() < 1e-5 && (u[1] - 0.5).abs() < 1e-5);
+//! // One u32 through the Basu–Owen cells, and back to its level-8 cell.
+//! let d = t.sample_basu_owen(0x1234_5678);
+//! assert_eq!(t.invert_basu_owen(d) >> 16, 0x1234);
+//! # Ok::<(), trisample::spherical::SphericalTriangleError>(())
+//! ```
 
 mod arvo;
 mod basu_owen;

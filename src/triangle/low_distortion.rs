@@ -29,6 +29,19 @@
 //! `b2 > 0`, and `invert(sample(u))` is `u` with the halved coordinate's lowest bit
 //! cleared (`[0, 0]` gives `[1, 0]`). Points on the edge `b2 = 0` correspond to a
 //! coordinate equal to one, which saturates to `u32::MAX`.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::low_distortion;
+//!
+//! let b = low_distortion::sample([3 << 30, 1 << 29]);
+//! // The map is 2-to-1 onto the 0.32 grid, so the inverse returns a sample of the same
+//! // point (not always the same sample).
+//! assert_eq!(low_distortion::sample(low_distortion::invert(b)), b);
+//! let p = low_distortion::sample_f32([0.75, 0.125]);
+//! assert!((p[0] + p[1] + p[2] - 1.0).abs() < 1e-6);
+//! ```
 
 use crate::barycentric::Barycentric;
 use crate::batch::{LengthMismatch, map_slice};

@@ -1,5 +1,15 @@
 //! Mappings from samples to points of the reference triangle `A = (1, 0)`,
 //! `B = (0, 1)`, `C = (0, 0)`, each with its inverse.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::triangle::mapping::{LowDistortion, Mapping};
+//!
+//! // Every family through one trait (see `mapping`), or through its module's functions.
+//! let b = LowDistortion::sample([1 << 31, 1 << 30]);
+//! assert_eq!(b, trisample::low_distortion::sample([1 << 31, 1 << 30]));
+//! ```
 
 pub mod basu_owen;
 pub mod low_distortion;

@@ -42,6 +42,23 @@
 //! on the image: `sample(invert(b)) == b` for every point `sample` produces (tested on
 //! random samples and the edges of the square), so `invert` only loses which of the
 //! merged samples it was.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::square_root;
+//!
+//! // u0 = 1/2, u1 = 1/4 (read at the middle of their 2^-32 cells).
+//! let b = square_root::sample([1 << 31, 1 << 30]);
+//! let b0 = b.b0().to_num::<f64>();
+//! assert!((b0 - (1.0 - 0.5f64.sqrt())).abs() < 1e-9); // b0 = 1 - √u0
+//! // The inverse, within one unit in the last place.
+//! let [s0, s1] = square_root::invert(b);
+//! assert!(s0.abs_diff(1 << 31) <= 1 && s1.abs_diff(1 << 30) <= 1);
+//! // pbrt's f32 formula.
+//! let p = square_root::sample_f32([0.5, 0.25]);
+//! assert!((p[0] + p[1] + p[2] - 1.0).abs() < 1e-6);
+//! ```
 
 use crate::barycentric::Barycentric;
 use crate::batch::{LengthMismatch, map_slice};

@@ -23,6 +23,22 @@
 //! Nothing divides by the area, so zero-area, collinear and coincident triangles need no
 //! special case: the result is the same weighted combination, a point of the segment or
 //! the single point the triangle has collapsed to.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::{basu_owen, vertices};
+//!
+//! // Sample 0 is the centre cell at every level: the triangle's centroid.
+//! let b = basu_owen::sample(0);
+//! // A triangle in 16.16 fixed point: the centroid (1, 1) is (1 << 16, 1 << 16).
+//! let [x, y] = vertices::point(b, &[[0, 0], [3 << 16, 0], [0, 3 << 16]]);
+//! assert!(x.abs_diff(1 << 16) <= 1 && y.abs_diff(1 << 16) <= 1);
+//! // f32 vertices.
+//! let p = vertices::point_f32(basu_owen::sample_f32(0.0), &[[0.0, 0.0], [3.0, 0.0], [0.0, 3.0]]);
+//! let [px, py] = p.expect("finite vertices");
+//! assert!((px - 1.0).abs() < 1e-6 && (py - 1.0).abs() < 1e-6);
+//! ```
 
 use crate::barycentric::Barycentric;
 use crate::batch::{LengthMismatch, map_slice};

@@ -23,6 +23,20 @@
 //!
 //! Feed it base-4 van der Corput points (or a base-4 scramble of them): then `4^k`
 //! consecutive samples put exactly one point in each level-`k` cell.
+//!
+//! # Example
+//!
+//! ```
+//! use trisample::basu_owen;
+//!
+//! let b = basu_owen::sample(0x1234_5678);
+//! assert_eq!(basu_owen::invert(b), 0x1234_5678);
+//! let b64 = basu_owen::sample_64(0x1234_5678_9abc_def0);
+//! assert_eq!(basu_owen::invert_64(b64), 0x1234_5678_9abc_def0);
+//! assert_eq!(basu_owen::pdf(b), 2.0);
+//! // f32 in and out.
+//! assert_eq!(basu_owen::invert_f32(basu_owen::sample_f32(0.25)), 0.25);
+//! ```
 
 mod float;
 mod forward;
