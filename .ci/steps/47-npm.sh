@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# The npm package (platforms/npm): lint its wasm crate, then pack it, install it into an
+# empty project and test it there (golden vectors under node --test, tsc on a consumer,
+# the docs' example). Needs node and npm (on the machine) and the wasm32 target
+# (05-setup-targets.sh); npm fetches typescript for the consumer project.
+set -euo pipefail
+(cd platforms/npm/wasm &&
+  cargo fmt -- --check &&
+  cargo clippy --quiet --release --target wasm32-unknown-unknown -- -D warnings &&
+  cargo clippy --quiet --release --target wasm32-unknown-unknown --no-default-features -- -D warnings)
+bash platforms/npm/test.sh

@@ -1,0 +1,78 @@
+// Types for the npm package `trisample` (index.js; core.js exports the Core subset).
+
+/** Thrown for a code the wasm module returned (see `code`). */
+export class TrisampleError extends Error {
+  /** -1 out of range, -2 invalid barycentric words, -3 non-finite vertex, -4 zero vertex, -5 generator refused. */
+  readonly code: number;
+}
+
+/** Something array-like of numbers: a typed array or a plain array. */
+export type Numbers = ArrayLike<number>;
+/** Three vertices, as `[[x, y, z], [x, y, z], [x, y, z]]` or 9 numbers. */
+export type Vertices = Numbers | ArrayLike<ArrayLike<number>>;
+export type Mapping = 'basu-owen' | 'square-root' | 'low-distortion';
+export type Randomization = 'none' | 'cranley-patterson' | 'xor' | 'owen2' | 'owen4';
+export interface SequenceOptions {
+  /** First index (default 0). */
+  start?: number;
+  randomization?: Randomization;
+  /** The randomization's offset, mask or seed (a u32). */
+  parameter?: number;
+}
+
+/** Basu–Owen both ways: in both the core and the full module. */
+export interface Core {
+  /** Words in the module's reserved buffer (batches are chunked to fit). */
+  readonly bufferWords: number;
+  /** u32 sample → raw U0.32 barycentrics [b0, b1, b2] (sum exactly 2^32). */
+  basuOwenSample(u: number): Uint32Array;
+  /** n samples → 3n raw words. */
+  basuOwenSampleSlice(u: Numbers): Uint32Array;
+  /** Raw [b0, b1, b2] → the sample whose cell holds it (throws unless they sum to 2^32). */
+  basuOwenInvert(b: Numbers): number;
+  basuOwenInvertSlice(b: Numbers): Uint32Array;
+}
+
+/** Every family. */
+export interface Trisample extends Core {
+  /** 64-bit sample (high, low words) → 3 coordinates as (high, low) word pairs. */
+  basuOwenSample64(hi: number, lo: number): Uint32Array;
+  basuOwenSample64Slice(u: Numbers): Uint32Array;
+  basuOwenInvert64(b: Numbers): Uint32Array;
+  basuOwenSampleF32(u: number): Float32Array;
+  basuOwenSampleF32Slice(u: Numbers): Float32Array;
+  basuOwenInvertF32(b: Numbers): number;
+  squareRootSample(u0: number, u1: number): Uint32Array;
+  squareRootSampleSlice(u: Numbers): Uint32Array;
+  squareRootInvert(b: Numbers): Uint32Array;
+  squareRootSampleF32(u0: number, u1: number): Float32Array;
+  squareRootInvertF32(b: Numbers): Float32Array;
+  lowDistortionSample(u0: number, u1: number): Uint32Array;
+  lowDistortionSampleSlice(u: Numbers): Uint32Array;
+  lowDistortionInvert(b: Numbers): Uint32Array;
+  lowDistortionSampleF32(u0: number, u1: number): Float32Array;
+  lowDistortionInvertF32(b: Numbers): Float32Array;
+  /** World-space triangle: area (throws for a non-finite vertex). */
+  triangleArea(v: Vertices): number;
+  /** World-space points (3 floats each) for u32 samples (1 per point for basu-owen, 2 otherwise). */
+  triangleSample(v: Vertices, samples: Numbers, mapping?: Mapping): Float32Array;
+  triangleInvert(v: Vertices, points: Numbers, mapping?: Mapping): Uint32Array;
+  sphericalSolidAngle(v: Vertices): number;
+  /** Arvo's map: 2 floats per sample → unit directions (3 floats). */
+  sphericalSample(v: Vertices, samples: Numbers): Float32Array;
+  /** One u32 per sample through the Basu–Owen cells → unit directions. */
+  sphericalSampleBasuOwen(v: Vertices, samples: Numbers): Float32Array;
+  sphericalInvert(v: Vertices, directions: Numbers): Float32Array;
+  sphericalInvertBasuOwen(v: Vertices, directions: Numbers): Uint32Array;
+  vanDerCorput2(n: number, options?: SequenceOptions): Uint32Array;
+  vanDerCorput4(n: number, options?: SequenceOptions): Uint32Array;
+  /** n points of Sobol′ (0, 2), 2 words each. */
+  sobol02(n: number, options?: SequenceOptions): Uint32Array;
+  /** n (a power of two) pmj02 or pmj02bn points, 2 words each. */
+  pmj02(n: number, options?: { seed?: bigint | number; blueNoise?: boolean }): Uint32Array;
+  /** The blue-noise Cranley–Patterson offset of pixel (x, y) in dimension dim. */
+  blueNoiseOffset(x: number, y: number, dim: number): number;
+}
+
+/** Loads the full module (from next to this file, or from the given bytes). */
+export function load(source?: BufferSource): Promise<Trisample>;

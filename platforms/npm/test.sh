@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The npm package as a user meets it: builds the two wasm modules into package/,
+# `npm pack`s it, installs the tarball into an empty project, runs the golden-vector
+# tests there under node's test runner and type-checks a consumer with tsc.
+#   bash platforms/npm/test.sh        (needs node >= 18, npm, the wasm32 target)
+# Last line: the pass/fail summary.
+set -euo pipefail
+cd "$(dirname "$0")"
+here=$PWD
+root=$(cd ../.. && pwd)
+export CARGO_TARGET_DIR="$here/wasm/target"
+wasm=$CARGO_TARGET_DIR/wasm32-unknown-unknown/release/trisample_npm_wasm.wasm
+(cd wasm && cargo build --quiet --release --target wasm32-unknown-unknown --no-default-features)
+cp "$wasm" package/trisample-core.wasm
+(cd wasm && cargo build --quiet --release --target wasm32-unknown-unknown)
+cp "$wasm" package/trisample.wasm
+core=$(wc -c <package/trisample-core.wasm)
+full=$(wc -c <package/trisample.wasm)
+echo "npm: wasm modules: core $core bytes, full $full bytes"
+[ "$core" -lt 1024 ] || { echo "npm: FAIL the core module is $core bytes (limit 1 KiB)"; exit 1; }
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+tarball=$(cd package && npm pack --silent --pack-destination "$work")
+echo "npm: package $tarball, $(wc -c <"$work/$tarball") bytes packed"
+mkdir "$work/user"
+cd "$work/user"
+npm init -y >/dev/null
+# The consumer's only dependencies: the tarball, and the type checker for the .d.ts.
+npm install --silent --no-audit --no-fund "$work/$tarball" typescript@5.6.3 >/dev/null
+cp "$here/test/golden.test.mjs" "$here/test/consumer.mts" "$here/test/example.mjs" .
+node example.mjs | sed 's/^/npm: example.mjs: /' || { echo "npm: FAIL docs/javascript.md's example"; exit 1; }
+status=0
+GOLDEN="$root/tests/golden/vectors.txt" node --test golden.test.mjs >node-test.log 2>&1 || status=1
+grep -E '^# (tests|pass|fail)' node-test.log | sed 's/^/npm: node --test: /'
+[ $status = 0 ] || tail -40 node-test.log
+npx tsc --noEmit --strict --target es2022 --module nodenext --moduleResolution nodenext consumer.mts || status=1
+if [ $status = 0 ]; then
+  echo "npm: PASS (packed, installed, golden vectors under node --test, tsc --noEmit)"
+else
+  echo "npm: FAIL"
+  exit 1
+fi

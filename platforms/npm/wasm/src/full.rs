@@ -1,0 +1,334 @@
+//! Every other family (the `full` feature).
+
+use super::{E_GENERATOR, E_INVALID, E_NON_FINITE, E_RANGE, E_ZERO, WORDS, map, words};
+use trisample::generators::Sequence;
+use trisample::generators::blue_noise::blue_noise_offset;
+use trisample::generators::pmj::{self, Variant};
+use trisample::generators::radical_inverse::{VanDerCorput2, VanDerCorput4};
+use trisample::generators::scramble::Randomization;
+use trisample::generators::sobol::Sobol02;
+use trisample::spherical::{SphericalTriangle, SphericalTriangleError};
+use trisample::triangle::mapping::{BasuOwen, LowDistortion, SquareRoot};
+use trisample::{Barycentric64, Triangle, basu_owen, low_distortion, square_root};
+
+fn f(w: u32) -> f32 {
+    f32::from_bits(w)
+}
+
+fn bits<const N: usize>(x: [f32; N]) -> [u32; N] {
+    x.map(f32::to_bits)
+}
+
+/// A `u64` as (high word, low word), the golden vectors' order.
+fn split(x: u64) -> [u32; 2] {
+    [(x >> 32) as u32, x as u32]
+}
+
+fn join(hi: u32, lo: u32) -> u64 {
+    u64::from(hi) << 32 | u64::from(lo)
+}
+
+/// `basu_owen::sample_64`: `n` samples (high word, low word) to `n` × 3 coordinates
+/// (high, low).
+#[unsafe(no_mangle)]
+pub extern "C" fn basu_owen_sample_64(inp: u32, n: u32, out: u32) -> i32 {
+    map(inp, n, out, |[hi, lo]| {
+        let [b0, b1, b2] = basu_owen::sample_64(join(hi, lo)).to_bits().map(split);
+        Ok([b0[0], b0[1], b1[0], b1[1], b2[0], b2[1]])
+    })
+}
+
+/// `basu_owen::invert_64`: `n` × 3 coordinates (high, low) to `n` samples (high, low).
+#[unsafe(no_mangle)]
+pub extern "C" fn basu_owen_invert_64(inp: u32, n: u32, out: u32) -> i32 {
+    map(inp, n, out, |w: [u32; 6]| {
+        let b = Barycentric64::from_bits(join(w[0], w[1]), join(w[2], w[3]), join(w[4], w[5]))
+            .ok_or(E_INVALID)?;
+        Ok(split(basu_owen::invert_64(b)))
+    })
+}
+
+/// `basu_owen::sample_f32`.
+#[unsafe(no_mangle)]
+pub extern "C" fn basu_owen_sample_f32(inp: u32, n: u32, out: u32) -> i32 {
+    map(inp, n, out, |[u]| Ok(bits(basu_owen::sample_f32(f(u)))))
+}
+
+/// `basu_owen::invert_f32`.
+#[unsafe(no_mangle)]
+pub extern "C" fn basu_owen_invert_f32(inp: u32, n: u32, out: u32) -> i32 {
+    map(inp, n, out, |b: [u32; 3]| {
+        Ok([basu_owen::invert_f32(b.map(f)).to_bits()])
+    })
+}
+
+macro_rules! planar {
+    ($module:ident, $sample:ident, $invert:ident, $sample_f32:ident, $invert_f32:ident) => {
+        #[doc = concat!("`", stringify!($module), "::sample`: `n` × 2 words to `n` × 3.")]
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $sample(inp: u32, n: u32, out: u32) -> i32 {
+            map(inp, n, out, |u| Ok($module::sample(u).to_bits()))
+        }
+        #[doc = concat!("`", stringify!($module), "::invert`: `n` × 3 raw words to `n` × 2.")]
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $invert(inp: u32, n: u32, out: u32) -> i32 {
+            map(inp, n, out, |w| Ok($module::invert(super::barycentric(w)?)))
+        }
+        #[doc = concat!("`", stringify!($module), "::sample_f32`.")]
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $sample_f32(inp: u32, n: u32, out: u32) -> i32 {
+            map(inp, n, out, |u: [u32; 2]| {
+                Ok(bits($module::sample_f32(u.map(f))))
+            })
+        }
+        #[doc = concat!("`", stringify!($module), "::invert_f32`.")]
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $invert_f32(inp: u32, n: u32, out: u32) -> i32 {
+            map(inp, n, out, |b: [u32; 3]| {
+                Ok(bits($module::invert_f32(b.map(f))))
+            })
+        }
+    };
+}
+
+planar!(
+    square_root,
+    square_root_sample,
+    square_root_invert,
+    square_root_sample_f32,
+    square_root_invert_f32
+);
+planar!(
+    low_distortion,
+    low_distortion_sample,
+    low_distortion_invert,
+    low_distortion_sample_f32,
+    low_distortion_invert_f32
+);
+
+/// The 9 `f32` vertex coordinates at word offset `at`.
+fn vertices(at: u32) -> Result<[[f32; 3]; 3], i32> {
+    let at = at as usize;
+    if at.checked_add(9).is_none_or(|end| end > WORDS) {
+        return Err(E_RANGE);
+    }
+    let b = words();
+    Ok(core::array::from_fn(|v| {
+        core::array::from_fn(|i| f(b[at + 3 * v + i]))
+    }))
+}
+
+fn triangle(at: u32) -> Result<Triangle, i32> {
+    Triangle::new(vertices(at)?).map_err(|_| E_NON_FINITE)
+}
+
+/// World-space triangle at `tri` (9 `f32`): its area, or `-1` for a non-finite vertex
+/// or an offset out of range.
+#[unsafe(no_mangle)]
+pub extern "C" fn triangle_area(tri: u32) -> f32 {
+    triangle(tri).map_or(-1.0, |t| t.area())
+}
+
+/// World-space triangle at `tri`: `n` samples to `n` points (3 `f32`) with mapping
+/// `mapping` (0 Basu–Owen: 1 word per sample; 1 square root, 2 low distortion: 2).
+#[unsafe(no_mangle)]
+pub extern "C" fn triangle_sample(tri: u32, mapping: u32, inp: u32, n: u32, out: u32) -> i32 {
+    let t = match triangle(tri) {
+        Ok(t) => t,
+        Err(e) => return e,
+    };
+    match mapping {
+        0 => map(inp, n, out, |[u]| Ok(bits(t.sample::<BasuOwen>(u)))),
+        1 => map(inp, n, out, |u| Ok(bits(t.sample::<SquareRoot>(u)))),
+        2 => map(inp, n, out, |u| Ok(bits(t.sample::<LowDistortion>(u)))),
+        _ => E_RANGE,
+    }
+}
+
+/// World-space triangle at `tri`: `n` points (3 `f32`) to the samples of `mapping`.
+#[unsafe(no_mangle)]
+pub extern "C" fn triangle_invert(tri: u32, mapping: u32, inp: u32, n: u32, out: u32) -> i32 {
+    let t = match triangle(tri) {
+        Ok(t) => t,
+        Err(e) => return e,
+    };
+    match mapping {
+        0 => map(inp, n, out, |p: [u32; 3]| {
+            Ok([t.invert::<BasuOwen>(p.map(f))])
+        }),
+        1 => map(inp, n, out, |p: [u32; 3]| {
+            Ok(t.invert::<SquareRoot>(p.map(f)))
+        }),
+        2 => map(inp, n, out, |p: [u32; 3]| {
+            Ok(t.invert::<LowDistortion>(p.map(f)))
+        }),
+        _ => E_RANGE,
+    }
+}
+
+fn spherical(at: u32) -> Result<SphericalTriangle, i32> {
+    let [a, b, c] = vertices(at)?;
+    SphericalTriangle::new(a, b, c).map_err(|e| match e {
+        SphericalTriangleError::NonFinite => E_NON_FINITE,
+        SphericalTriangleError::ZeroLength => E_ZERO,
+    })
+}
+
+/// The solid angle of the spherical triangle at `tri`, or `-1` for invalid vertices.
+#[unsafe(no_mangle)]
+pub extern "C" fn spherical_solid_angle(tri: u32) -> f32 {
+    spherical(tri).map_or(-1.0, |t| t.solid_angle())
+}
+
+/// Spherical triangle at `tri`: `n` samples to `n` directions (3 `f32`); `basu_owen`
+/// nonzero: one `u32` per sample (`sample_basu_owen`), else two `f32` (Arvo).
+#[unsafe(no_mangle)]
+pub extern "C" fn spherical_sample(tri: u32, basu_owen: u32, inp: u32, n: u32, out: u32) -> i32 {
+    let t = match spherical(tri) {
+        Ok(t) => t,
+        Err(e) => return e,
+    };
+    if basu_owen != 0 {
+        map(inp, n, out, |[u]| Ok(bits(t.sample_basu_owen(u))))
+    } else {
+        map(inp, n, out, |u: [u32; 2]| Ok(bits(t.sample(u.map(f)))))
+    }
+}
+
+/// Spherical triangle at `tri`: `n` directions to samples (`basu_owen` nonzero: one
+/// `u32` each, else two `f32`).
+#[unsafe(no_mangle)]
+pub extern "C" fn spherical_invert(tri: u32, basu_owen: u32, inp: u32, n: u32, out: u32) -> i32 {
+    let t = match spherical(tri) {
+        Ok(t) => t,
+        Err(e) => return e,
+    };
+    if basu_owen != 0 {
+        map(inp, n, out, |w: [u32; 3]| {
+            Ok([t.invert_basu_owen(w.map(f))])
+        })
+    } else {
+        map(inp, n, out, |w: [u32; 3]| Ok(bits(t.invert(w.map(f)))))
+    }
+}
+
+fn randomization(kind: u32, parameter: u32) -> Option<Randomization> {
+    Some(match kind {
+        0 => Randomization::None,
+        1 => Randomization::CranleyPatterson(parameter),
+        2 => Randomization::Xor(parameter),
+        3 => Randomization::Owen2(parameter),
+        4 => Randomization::Owen4(parameter),
+        _ => return None,
+    })
+}
+
+/// Base-2 (`base` 2) or base-4 van der Corput points `start .. start + n` with a
+/// randomization (`kind`: 0 none, 1 Cranley–Patterson, 2 XOR, 3 Owen base 2, 4 Owen
+/// base 4; `parameter` its offset, mask or seed) to `out`.
+#[unsafe(no_mangle)]
+pub extern "C" fn van_der_corput(
+    base: u32,
+    kind: u32,
+    parameter: u32,
+    start: u32,
+    n: u32,
+    out: u32,
+) -> i32 {
+    let Some(r) = randomization(kind, parameter) else {
+        return E_RANGE;
+    };
+    let Some(slice) = region(out, n as usize) else {
+        return E_RANGE;
+    };
+    let result = match base {
+        2 => VanDerCorput2::randomized(r).fill(start, slice),
+        4 => VanDerCorput4::randomized(r).fill(start, slice),
+        _ => return E_RANGE,
+    };
+    if result.is_ok() { 0 } else { E_GENERATOR }
+}
+
+/// Sobol′ (0, 2) points `start .. start + n` (2 words each) with a randomization.
+#[unsafe(no_mangle)]
+pub extern "C" fn sobol02(kind: u32, parameter: u32, start: u32, n: u32, out: u32) -> i32 {
+    let Some(r) = randomization(kind, parameter) else {
+        return E_RANGE;
+    };
+    let s = Sobol02::randomized(r);
+    if u64::from(start) + u64::from(n) > 1 << 32 {
+        return E_GENERATOR;
+    }
+    let Some(slice) = region(out, 2 * n as usize) else {
+        return E_RANGE;
+    };
+    for (k, pair) in slice.chunks_exact_mut(2).enumerate() {
+        pair.copy_from_slice(&s.point(start + k as u32));
+    }
+    0
+}
+
+/// pmj02 (`blue_noise` 0) or pmj02bn: `n` points (2 words each; `n` a power of two, as
+/// many as the buffer holds) for the 64-bit seed `(seed_lo, seed_hi)`, with
+/// `scratch_words` of scratch at `scratch` (`pmj::scratch_words`).
+#[unsafe(no_mangle)]
+pub extern "C" fn pmj02(
+    blue_noise: u32,
+    seed_lo: u32,
+    seed_hi: u32,
+    n: u32,
+    out: u32,
+    scratch: u32,
+    scratch_words: u32,
+) -> i32 {
+    let variant = if blue_noise != 0 {
+        Variant::Pmj02Bn
+    } else {
+        Variant::Pmj02
+    };
+    let (o, s) = (out as usize, scratch as usize);
+    let (n2, sw) = (2 * n as usize, scratch_words as usize);
+    // The two regions must not overlap.
+    if o.checked_add(n2).is_none_or(|e| e > WORDS)
+        || s.checked_add(sw).is_none_or(|e| e > WORDS)
+        || (o < s + sw && s < o + n2)
+    {
+        return E_RANGE;
+    }
+    let b = words();
+    let (first, second) = b.split_at_mut(o.max(s));
+    let (out_words, scratch_words) = if o < s {
+        (&mut first[o..o + n2], &mut second[..sw])
+    } else {
+        (&mut second[..n2], &mut first[s..s + sw])
+    };
+    // Points as pairs: the buffer's words two at a time.
+    let (pairs, _) = out_words.as_chunks_mut::<2>();
+    match pmj::fill(variant, join(seed_hi, seed_lo), pairs, scratch_words) {
+        Ok(()) => 0,
+        Err(_) => E_GENERATOR,
+    }
+}
+
+/// The scratch words `pmj02` needs for `n` points (0 for an unsupported count).
+#[unsafe(no_mangle)]
+pub extern "C" fn pmj02_scratch_words(blue_noise: u32, n: u32) -> u32 {
+    let variant = if blue_noise != 0 {
+        Variant::Pmj02Bn
+    } else {
+        Variant::Pmj02
+    };
+    pmj::scratch_words(n as usize, variant) as u32
+}
+
+/// The blue-noise Cranley–Patterson offset of pixel `(x, y)` in dimension `dim`.
+#[unsafe(no_mangle)]
+pub extern "C" fn blue_noise(x: u32, y: u32, dim: u32) -> u32 {
+    blue_noise_offset(x, y, dim)
+}
+
+fn region(at: u32, len: usize) -> Option<&'static mut [u32]> {
+    let at = at as usize;
+    let end = at.checked_add(len).filter(|&e| e <= WORDS)?;
+    Some(&mut words()[at..end])
+}
