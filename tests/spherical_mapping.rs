@@ -715,3 +715,44 @@ fn ill_conditioned_triangles_are_inside_the_stated_bound() {
         "the families reach the hemisphere fallback"
     );
 }
+
+/// The inverse near a hemisphere, where the arc `ac` passes close to `-b`: `invert(w)`
+/// against the independent `f64` inverse of Arvo's construction on the same `f32`
+/// direction `w`, at the worst points (`u1` near 1, so `w` near the arc `ac`, for every
+/// `u0`). Before the `f64` internals this error grew as about `7·10^-7/(2π - Ω)²`
+/// (issue 13); now it is the `f32` rounding of the result plus `f64` rounding amplified
+/// as `2^-50/(2π - Ω)²`, the bound asserted here and stated in the module docs.
+#[test]
+fn inverse_near_a_hemisphere_matches_an_f64_inverse() {
+    let mut rng = Pcg32::from_seed(13);
+    for k in 1..=14 {
+        let eps = 10f64.powf(-(k as f64) / 2.0);
+        let (mut worst, mut deficit) = (0.0f64, 0.0);
+        for _ in 0..4 {
+            let t = triangle(&mut rng, 3, eps);
+            let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+            if tri.uses_hemisphere_fallback() || tri.is_degenerate() {
+                continue;
+            }
+            let td = unit_vertices(&tri);
+            let delta = tri.hemisphere_deficit();
+            deficit = delta;
+            let bound = 2f64.powi(-23) + 2f64.powi(-50) / (delta * delta);
+            for i in 0..400 {
+                let u0 = (i as f32 + 0.5) / 400.0;
+                for u1 in [0.999f32, 0.99999, 1.0f32.next_down()] {
+                    let w = tri.sample([u0, u1]);
+                    let got = tri.invert(w).map(f64::from);
+                    let want = invert64(&td, d(w));
+                    let e = (got[0] - want[0]).abs();
+                    assert!(
+                        e <= bound,
+                        "{t:?} δ = {delta:e}, u = {u0} {u1}: |Δu0| = {e:e} > {bound:e}"
+                    );
+                    worst = worst.max(e);
+                }
+            }
+        }
+        println!("2π - Ω ≈ {deficit:.1e}: max |invert(w)[0] - f64 inverse| = {worst:.2e}");
+    }
+}

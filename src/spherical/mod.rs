@@ -120,6 +120,18 @@
 //! ill-conditioned). In the planar fallback the cells are equal in area on the planar
 //! triangle, equal in solid angle to `5·10^-7` relative.
 //!
+//! # Accuracy of the inverse
+//!
+//! [`invert`](SphericalTriangle::invert) also computes in `f64` and rounds `[u0, u1]`
+//! to `f32` once. Against an independent `f64` inverse of Arvo's construction on the
+//! same `f32` direction, its `u0` is within `2^-23 + 2^-50/(2π - Ω)²` (tested at the
+//! worst points near a hemisphere: `u1` near 1, where `w` lies near the arc `ac` close
+//! to `-b`). Measured: the `f32` rounding (`6·10^-8`) down to `2π - Ω = 10^-4`,
+//! `1.2·10^-7` at `10^-5`, `8.7·10^-7` at `10^-6`
+//! (`cargo test --test spherical_mapping inverse_near -- --nocapture`). What remains is
+//! the conditioning of the question itself: an `f32` direction is only known to
+//! `6·10^-8` rad, and near a hemisphere that moves `u0` by up to about `10^-7/(2π - Ω)`.
+//!
 //! # Accuracy and edge cases
 //!
 //! Results are unit vectors (to `f32` rounding) in the closed triangle within the bound
