@@ -8,15 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 here=$PWD
 root=$(cd ../.. && pwd)
-export CARGO_TARGET_DIR="$here/wasm/target"
-wasm=$CARGO_TARGET_DIR/wasm32-unknown-unknown/release/trisample_npm_wasm.wasm
-(cd wasm && cargo build --quiet --release --target wasm32-unknown-unknown --no-default-features)
-cp "$wasm" package/trisample-core.wasm
-(cd wasm && cargo build --quiet --release --target wasm32-unknown-unknown)
-cp "$wasm" package/trisample.wasm
+bash build.sh
 core=$(wc -c <package/trisample-core.wasm)
-full=$(wc -c <package/trisample.wasm)
-echo "npm: wasm modules: core $core bytes, full $full bytes"
 [ "$core" -lt 1024 ] || { echo "npm: FAIL the core module is $core bytes (limit 1 KiB)"; exit 1; }
 
 work=$(mktemp -d)

@@ -70,6 +70,8 @@ export interface Trisample extends Core {
   sobol02(n: number, options?: SequenceOptions): Uint32Array;
   /** n (a power of two) pmj02 or pmj02bn points, 2 words each. */
   pmj02(n: number, options?: { seed?: bigint | number; blueNoise?: boolean }): Uint32Array;
+  /** n outputs of PCG32 (O'Neill's pcg32, the crate's `Pcg32::new(seed, stream)`; stream defaults to 54). */
+  pcg32(n: number, options?: { seed?: bigint | number; stream?: bigint | number }): Uint32Array;
   /** The blue-noise Cranley–Patterson offset of pixel (x, y) in dimension dim. */
   blueNoiseOffset(x: number, y: number, dim: number): number;
 }

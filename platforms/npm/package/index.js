@@ -172,6 +172,11 @@ export async function instantiate(file, source) {
       check(x.pmj02(bn, Number(s & 0xffffffffn), Number(s >> 32n), n, 0, 2 * n, scratch));
       return u32().slice(base, base + 2 * n);
     },
+    pcg32(n, { seed = 0n, stream = 54n } = {}) {
+      const [s, t] = [seed, stream].map((x) => BigInt.asUintN(64, BigInt(x)));
+      const hi = (x) => Number(x >> 32n), lo = (x) => Number(x & 0xffffffffn);
+      return generator(x.pcg32, n, 1, [hi(s), lo(s), hi(t), lo(t)]);
+    },
     blueNoiseOffset: (px, py, dim) => x.blue_noise(px >>> 0, py >>> 0, dim >>> 0) >>> 0,
   });
   return ts;

@@ -95,4 +95,6 @@ test('full: world-space and spherical triangles, generators', async () => {
   assert.equal(cells.size, 64);
   assert.throws(() => ts.pmj02(3), TrisampleError);
   assert.equal(typeof ts.blueNoiseOffset(1, 2, 0), 'number');
+  // Pcg32(42, 54): its first output is O'Neill's published 0xa15c02b7.
+  assert.equal(ts.pcg32(1, { seed: 42 })[0], 0xa15c02b7);
 });
