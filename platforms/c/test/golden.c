@@ -1,0 +1,238 @@
+/*
+ * The golden vectors through the C API: prints, line for line, what
+ * tests/golden/generator.rs prints (tests/golden/vectors.txt), with the same inputs
+ * computed the same way. test.sh compares the output byte for byte, on the host and
+ * on a Cortex-M4 under QEMU (newlib, semihosting). Exits 1 if any call fails.
+ */
+#include <inttypes.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "trisample.h"
+
+static int failures = 0;
+
+static void check(int status) {
+  if (status != TRISAMPLE_OK) {
+    failures++;
+  }
+}
+
+static void words(const uint32_t *w, size_t n) {
+  size_t i;
+  putchar('[');
+  for (i = 0; i < n; i++) {
+    printf(i ? ", %08" PRIx32 : "%08" PRIx32, w[i]);
+  }
+  putchar(']');
+}
+
+static void record(const char *name, const uint32_t *in, size_t n_in, const uint32_t *out,
+                   size_t n_out) {
+  printf("%s ", name);
+  words(in, n_in);
+  printf(" -> ");
+  words(out, n_out);
+  putchar('\n');
+}
+
+static const uint32_t SAMPLES[16] = {
+    0x00000000u, 0xffffffffu, 0x80000000u, 0x00000001u, 0x55555555u, 0xaaaaaaaau,
+    0x1b1b1b1bu, 0xe4e4e4e4u, 0x01234567u, 0x89abcdefu, 0xa15c02b7u, 0x7b47f409u,
+    0xba1d3330u, 0x83d2f293u, 0xbfa4784bu, 0xcbed606eu,
+};
+#define N_SAMPLES 16
+
+/* 0.0, 0.5, 0.25, 0.1, 0.99999994, 0.33333334, NaN, -1.0, 1.0, +inf as bit patterns. */
+static const uint32_t SAMPLES_F32[10] = {
+    0x00000000u, 0x3f000000u, 0x3e800000u, 0x3dcccccdu, 0x3f7fffffu,
+    0x3eaaaaabu, 0x7fc00000u, 0xbf800000u, 0x3f800000u, 0x7f800000u,
+};
+
+static float from_bits(uint32_t w) {
+  float f;
+  memcpy(&f, &w, sizeof f);
+  return f;
+}
+
+static uint32_t to_bits(float f) {
+  uint32_t w;
+  memcpy(&w, &f, sizeof w);
+  return w;
+}
+
+static void split(uint64_t x, uint32_t out[2]) {
+  out[0] = (uint32_t)(x >> 32);
+  out[1] = (uint32_t)x;
+}
+
+static void split3(const uint64_t b[3], uint32_t out[6]) {
+  split(b[0], out);
+  split(b[1], out + 2);
+  split(b[2], out + 4);
+}
+
+static uint64_t sample_64(size_t i) {
+  return ((uint64_t)SAMPLES[i] << 32) | trisample_random_hash32(SAMPLES[i]);
+}
+
+static void sample_2d(size_t i, uint32_t u[2]) {
+  u[0] = SAMPLES[i];
+  u[1] = SAMPLES[(7 * i + 3) % N_SAMPLES];
+}
+
+static void basu_owen(void) {
+  uint32_t b[3], u, all[3 * N_SAMPLES];
+  size_t i;
+  trisample_pcg32 rng;
+
+  /* The batch form, checked against the scalar one below. */
+  check(trisample_basu_owen_sample_slice(SAMPLES, N_SAMPLES, all));
+  for (i = 0; i < N_SAMPLES; i++) {
+    trisample_basu_owen_sample(SAMPLES[i], b);
+    if (memcmp(b, all + 3 * i, sizeof b) != 0) {
+      failures++;
+    }
+    record("basu_owen::sample", &SAMPLES[i], 1, b, 3);
+  }
+  for (i = 0; i < N_SAMPLES; i++) {
+    trisample_basu_owen_sample(SAMPLES[i], b);
+    u = trisample_basu_owen_invert(b);
+    record("basu_owen::invert", b, 3, &u, 1);
+  }
+  check(trisample_random_pcg32_new(1, 1, &rng));
+  for (i = 0; i < N_SAMPLES; i++) {
+    uint32_t r0, r1;
+    check(trisample_random_pcg32_next_u32(&rng, &r0));
+    check(trisample_random_pcg32_next_u32(&rng, &r1));
+    b[0] = r0 >> 1;
+    b[1] = r1 >> 1;
+    b[2] = 0u - (b[0] + b[1]);
+    if (trisample_barycentric_check(b) == TRISAMPLE_OK) {
+      check(trisample_basu_owen_invert_checked(b, &u));
+      record("basu_owen::invert", b, 3, &u, 1);
+    }
+  }
+}
+
+static void basu_owen_64(void) {
+  uint64_t b[3], u, back;
+  uint32_t in[6], out[6];
+  size_t i;
+  for (i = 0; i < N_SAMPLES; i++) {
+    u = sample_64(i);
+    check(trisample_basu_owen_sample_64(u, b));
+    split(u, in);
+    split3(b, out);
+    record("basu_owen::sample_64", in, 2, out, 6);
+  }
+  for (i = 0; i < N_SAMPLES; i++) {
+    check(trisample_basu_owen_sample_64(sample_64(i), b));
+    check(trisample_basu_owen_invert_64(b, &back));
+    split3(b, in);
+    split(back, out);
+    record("basu_owen::invert_64", in, 6, out, 2);
+  }
+}
+
+static void basu_owen_f32(void) {
+  float b[3];
+  uint32_t out[3], in[2];
+  size_t i, k;
+  for (i = 0; i < 10; i++) {
+    check(trisample_basu_owen_sample_f32(from_bits(SAMPLES_F32[i]), b));
+    for (k = 0; k < 3; k++) {
+      out[k] = to_bits(b[k]);
+    }
+    record("basu_owen::sample_f32", &SAMPLES_F32[i], 1, out, 3);
+  }
+  for (i = 0; i < 10; i++) {
+    check(trisample_basu_owen_sample_f32(from_bits(SAMPLES_F32[i]), b));
+    in[0] = to_bits(b[0]);
+    in[1] = to_bits(b[1]);
+    out[0] = to_bits(trisample_basu_owen_invert_f32(b[0], b[1]));
+    record("basu_owen::invert_f32", in, 2, out, 1);
+  }
+}
+
+typedef int (*sample_2d_fn)(uint32_t, uint32_t, uint32_t[3]);
+typedef int (*invert_2d_fn)(const uint32_t[3], uint32_t[2]);
+
+static void two_d(const char *sample_name, const char *invert_name, sample_2d_fn sample,
+                  invert_2d_fn invert) {
+  uint32_t u[2], b[3], back[2];
+  size_t i;
+  for (i = 0; i < N_SAMPLES; i++) {
+    sample_2d(i, u);
+    check(sample(u[0], u[1], b));
+    record(sample_name, u, 2, b, 3);
+  }
+  for (i = 0; i < N_SAMPLES; i++) {
+    sample_2d(i, u);
+    check(sample(u[0], u[1], b));
+    check(invert(b, back));
+    record(invert_name, b, 3, back, 2);
+  }
+}
+
+/* Indices 0..8, then the samples as indices. */
+static uint32_t index_at(size_t k) { return k < 8 ? (uint32_t)k : SAMPLES[k - 8]; }
+
+static void generators(void) {
+  const trisample_randomization none = {TRISAMPLE_RANDOMIZATION_NONE, 0};
+  uint32_t i, v, p[2], seq[8], seed[4];
+  size_t k;
+  trisample_pcg32 rng;
+
+  for (k = 0; k < 8 + N_SAMPLES; k++) {
+    i = index_at(k);
+    v = trisample_radical_inverse_van_der_corput_base2(i);
+    record("radical_inverse::van_der_corput_base2", &i, 1, &v, 1);
+  }
+  for (k = 0; k < 8 + N_SAMPLES; k++) {
+    i = index_at(k);
+    /* Through the randomized form with no randomization: the same points. */
+    check(trisample_radical_inverse_van_der_corput_base4_point(none, i, &v));
+    record("radical_inverse::van_der_corput_base4", &i, 1, &v, 1);
+  }
+  for (k = 0; k < 8 + N_SAMPLES; k++) {
+    i = index_at(k);
+    check(trisample_sobol_sobol02(i, p));
+    record("sobol::sobol02", &i, 1, p, 2);
+  }
+  check(trisample_random_pcg32_new(42, 54, &rng));
+  check(trisample_random_pcg32_fill(&rng, seq, 8));
+  seed[0] = 42;
+  seed[1] = 0;
+  seed[2] = 54;
+  seed[3] = 0;
+  record("random::Pcg32::new", seed, 4, seq, 8);
+  check(trisample_random_pcg32_from_seed(7, &rng));
+  check(trisample_random_pcg32_fill(&rng, seq, 8));
+  seed[0] = 7;
+  record("random::Pcg32::from_seed", seed, 2, seq, 8);
+  for (k = 0; k < N_SAMPLES; k++) {
+    v = trisample_random_hash32(SAMPLES[k]);
+    record("random::hash32", &SAMPLES[k], 1, &v, 1);
+  }
+  for (k = 0; k < N_SAMPLES; k++) {
+    v = trisample_random_hash32_pair(SAMPLES[k], ~SAMPLES[k]);
+    record("random::hash32_pair", &SAMPLES[k], 1, &v, 1);
+  }
+}
+
+int main(void) {
+  basu_owen();
+  basu_owen_64();
+  basu_owen_f32();
+  two_d("uniform::sample", "uniform::invert", trisample_square_root_sample,
+        trisample_square_root_invert);
+  two_d("low_distortion::sample", "low_distortion::invert", trisample_low_distortion_sample,
+        trisample_low_distortion_invert);
+  generators();
+  if (failures) {
+    fprintf(stderr, "golden: %d C API calls failed\n", failures);
+    return 1;
+  }
+  return 0;
+}
