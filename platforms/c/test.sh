@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Tests the C library: builds it (bash build.sh --all), then compiles three C99 programs
+# Tests the C library: builds it (bash build.sh --all), then compiles four C99 programs
 # with gcc -std=c99 -Wall -Wextra -Werror -pedantic and runs them on the host, and again
-# with arm-none-eabi-gcc + newlib semihosting against the thumbv7em-none-eabihf library
-# under qemu-system-arm -machine mps2-an386 (Cortex-M4F):
+# with arm-none-eabi-gcc + newlib semihosting under QEMU: against the
+# thumbv7em-none-eabihf library on mps2-an386 (Cortex-M4F, hard float), and against the
+# thumbv6m-none-eabi library on mps2-an385 (Cortex-M3 running v6-M code, soft float):
 #   test/golden.c    the golden vectors, compared byte for byte with tests/golden/vectors.txt
 #   test/api.c       the contracts (NULL, alignment, length, overlap, codes) and each family
 #   docs/c.md        its example, compared with the output printed below it there
@@ -37,7 +38,6 @@ bash build.sh --all >"$out/build.log" 2>&1 || {
   exit 1
 }
 host_lib=$(tail -1 "$out/build.log")
-arm_lib=lib/thumbv7em-none-eabihf/libtrisample.a
 
 # The example: the first ```c block after the marker, and the ```text block after it.
 awk '/<!-- example:/ {m = 1} m && /^```c$/ {c = 1; next} c && /^```$/ {exit} c' \
@@ -47,13 +47,18 @@ awk '/<!-- example:/ {m = 1} m && /^```text$/ {t = 1; next} t && /^```$/ {exit} 
 [[ -s $out/example.c ]] || fail "docs/c.md has no example block"
 
 cflags=(-std=c99 -Wall -Wextra -Werror -pedantic -Iinclude)
-arm_flags=(-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -Os
-  --specs=rdimon.specs -ffunction-sections -fdata-sections -Wl,--gc-sections
-  -Wl,--no-warn-execstack -Wl,--section-start=.vectors=0 -Wl,-u,mps2_vectors)
+arm_flags=(-mthumb -Os --specs=rdimon.specs -ffunction-sections -fdata-sections
+  -Wl,--gc-sections -Wl,--no-warn-execstack -Wl,--section-start=.vectors=0
+  -Wl,-u,mps2_vectors)
+# Per board: the library and the matching core and float ABI.
+an386_lib=lib/thumbv7em-none-eabihf/libtrisample.a
+an386_flags=(-mcpu=cortex-m4 -mfloat-abi=hard -mfpu=fpv4-sp-d16)
+an385_lib=lib/thumbv6m-none-eabi/libtrisample.a
+an385_flags=(-mcpu=cortex-m0 -mfloat-abi=soft)
 
-qemu() { # elf -> stdout; the exit status is the program's (semihosting exit)
-  timeout 120 qemu-system-arm -machine mps2-an386 -nographic -monitor none -serial none \
-    -semihosting-config enable=on,target=native -kernel "$1" 2>"$out/qemu.err"
+qemu() { # board elf -> stdout; the exit status is the program's (semihosting exit)
+  timeout 120 qemu-system-arm -machine "mps2-$1" -nographic -monitor none -serial none \
+    -semihosting-config enable=on,target=native -kernel "$2" 2>"$out/qemu.err"
 }
 
 compare() { # label status output expected
@@ -66,8 +71,8 @@ compare() { # label status output expected
   fi
 }
 
-run_all() { # where(host|an386) program-runner
-  local where=$1 name src status
+run_all() { # where: host, an386 or an385
+  local where=$1 name src status lib flags
   for name in golden api example minimal; do
     case $name in
     example) src=$out/example.c ;;
@@ -81,12 +86,15 @@ run_all() { # where(host|an386) program-runner
       }
       "$out/$name-host" >"$out/$name-host.txt" || status=$?
     else
-      arm-none-eabi-gcc "${cflags[@]}" "${arm_flags[@]}" "$src" test/mps2_an386_start.c \
-        "$arm_lib" -lm -Wl,-Map="$out/$name-an386.map" -o "$out/$name-an386.elf" || {
-        fail "$name: arm-none-eabi-gcc build"
+      lib=${where}_lib
+      flags=${where}_flags[@]
+      arm-none-eabi-gcc "${cflags[@]}" "${arm_flags[@]}" "${!flags}" "$src" \
+        test/mps2_start.c "${!lib}" -lm -Wl,-Map="$out/$name-$where.map" \
+        -o "$out/$name-$where.elf" || {
+        fail "$name: arm-none-eabi-gcc build for $where"
         continue
       }
-      qemu "$out/$name-an386.elf" >"$out/$name-an386.txt" || status=$?
+      qemu "$where" "$out/$name-$where.elf" >"$out/$name-$where.txt" || status=$?
     fi
     case $name in
     golden) compare "golden vectors through the C API, $where" "$status" \
@@ -109,12 +117,14 @@ run_all() { # where(host|an386) program-runner
 
 run_all host
 run_all an386
+run_all an385
 
-# Host and Cortex-M4 must agree with each other too, and a changed bit must be caught.
-if cmp -s "$out/golden-host.txt" "$out/golden-an386.txt"; then
-  ok "host and Cortex-M4 golden output identical"
+# The three must agree with each other too, and a changed bit must be caught.
+if cmp -s "$out/golden-host.txt" "$out/golden-an386.txt" &&
+  cmp -s "$out/golden-host.txt" "$out/golden-an385.txt"; then
+  ok "host, Cortex-M4F and Cortex-M3 (v6-M) golden output identical"
 else
-  fail "host and Cortex-M4 golden output differ"
+  fail "host, Cortex-M4F and Cortex-M3 (v6-M) golden output differ"
 fi
 sed '1s/5555555[56]\]$/55555554]/' "$out/golden-an386.txt" >"$out/tampered"
 if cmp -s "$out/tampered" "$golden"; then
@@ -144,7 +154,7 @@ lib_bytes() { # map -> "text rodata data bss"
     END {printf "%d %d %d %d\n", t, r, d, b}' "$1"
 }
 if [[ -f $out/golden-an386.elf && -f $out/minimal-an386.elf ]]; then
-  echo "sizes (Cortex-M4F, arm-none-eabi-gcc -Os, --gc-sections; bytes):"
+  echo "sizes (mps2-an386, Cortex-M4F, arm-none-eabi-gcc -Os, --gc-sections; bytes):"
   for name in minimal example golden api; do
     read -r t r d b < <(lib_bytes "$out/$name-an386.map")
     read -r _ _ _ total _ < <(arm-none-eabi-size "$out/$name-an386.elf" | tail -1)
