@@ -163,5 +163,13 @@ if [[ -f $out/golden-an386.elf && -f $out/minimal-an386.elf ]]; then
   done
 fi
 
+# Which library functions call into core's panic machinery (the panic handler spins on
+# bare metal; docs/c.md, "Panics"). Informational: listed, not failed.
+panics=$(mkdir -p "$out/objs" && cd "$out/objs" && arm-none-eabi-ar x "../../../$an386_lib" &&
+  arm-none-eabi-objdump -dr -C trisample_c-*.o | awk '
+    /^[0-9a-f]+ <.*>:$/ {fn = substr($0, index($0, "<") + 1); sub(/>:$/, "", fn)}
+    /R_ARM_THM_(CALL|JUMP24).*core::panicking/ && fn !~ /^core::/ {print fn}' | sort -u)
+echo "panic call sites in the thumbv7em library: ${panics:-none}"
+
 echo "c: $passed passed, $failed failed ($((SECONDS - start)) s)"
 [[ $failed == 0 ]]
