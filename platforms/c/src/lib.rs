@@ -192,7 +192,7 @@ pub(crate) unsafe fn map<I: Copy, O>(
 #[cfg(not(test))]
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
-    // The library is checked panic-free (platforms/no-panic); this is never reached.
+    // No input reaches a panic (docs/c.md, "Panics"); on bare metal this spins.
     #[cfg(target_os = "none")]
     loop {
         core::hint::spin_loop();
