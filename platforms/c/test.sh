@@ -115,6 +115,16 @@ run_all() { # where: host, an386 or an385
   done
 }
 
+# The header is also valid C++ (cpp_compat: extern "C" guards).
+if command -v g++ >/dev/null; then
+  if echo '#include "trisample.h"' | g++ -std=c++11 -Wall -Wextra -Werror -fsyntax-only \
+    -x c++ -Iinclude -; then
+    ok "trisample.h compiles as C++11"
+  else
+    fail "trisample.h does not compile as C++11"
+  fi
+fi
+
 run_all host
 run_all an386
 run_all an385
