@@ -7,6 +7,10 @@ set -euo pipefail
 cd platforms/no-panic
 cargo build --release --quiet
 echo "no-panic: linked, no reachable panic path"
+# Firmware builds for size (the C library, the Cortex-M demo): opt-level "s" removes
+# fewer bounds checks, so prove it there too (its own target dir keeps both builds).
+CARGO_PROFILE_RELEASE_OPT_LEVEL=s CARGO_TARGET_DIR=target/opt-s cargo build --release --quiet
+echo "no-panic: linked at opt-level s too"
 if log=$(cargo build --release --quiet --features deliberate-panic 2>&1); then
   echo "no-panic self-test: a deliberate panic linked, so the check proves nothing"
   exit 1

@@ -68,7 +68,11 @@ impl core::error::Error for TriangleError {}
 /// `½·√(|e0|²·|e1|² - (e0·e1)²)` for the edges `e0 = A - C`, `e1 = B - C` (Lagrange's
 /// identity, any dimension), and the Gram matrix the inverse solves with.
 fn gram<const N: usize>(v: &[[f64; N]; 3]) -> ([[f64; N]; 2], [f64; 3]) {
-    let e = [0, 1].map(|k| core::array::from_fn(|i| v[k][i] - v[2][i]));
+    // Two named edges, not `[0, 1].map(|k| v[k]…)`: at opt-level "s" the index k kept a
+    // bounds check (a panic path; found by platforms/c's panic scan).
+    let e0: [f64; N] = core::array::from_fn(|i| v[0][i] - v[2][i]);
+    let e1: [f64; N] = core::array::from_fn(|i| v[1][i] - v[2][i]);
+    let e = [e0, e1];
     let dot = |x: &[f64; N], y: &[f64; N]| x.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
     let (d00, d01, d11) = (dot(&e[0], &e[0]), dot(&e[0], &e[1]), dot(&e[1], &e[1]));
     (e, [d00, d01, d11])

@@ -185,7 +185,8 @@ pub unsafe extern "C" fn trisample_basu_owen_sample_f32(u: f32, out: *mut [f32; 
 /// values are clamped into the triangle (NaN counts as 0).
 #[unsafe(no_mangle)]
 pub extern "C" fn trisample_basu_owen_invert_f32(b0: f32, b1: f32) -> f32 {
-    basu_owen::invert_f32(b0, b1)
+    // b2 is implied by b0 and b1 (the Rust form takes [b0, b1, b2] and ignores b2).
+    basu_owen::invert_f32([b0, b1, 1.0 - b0 - b1])
 }
 
 /// The 64-bit map for `f64` code: `u` in `[0, 1)` to `out[0..3]` (`f64` barycentrics).
