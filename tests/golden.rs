@@ -6,6 +6,8 @@
 //! `TRISAMPLE_BLESS=1 cargo test --test golden` rewrites the file (the checks still run).
 
 mod common;
+#[allow(dead_code)]
+mod invariants;
 // The one generator, also built as the `no_std` crate `platforms/golden` for the
 // firmware and wasm; included here so that the packaged crate's tests need no path
 // dependency. Its firmware-side helpers (`Compare`) are unused on the host.
@@ -151,6 +153,79 @@ fn heitz_plain(u0: u32, u1: u32) -> [u32; 3] {
     [b0 as u32, b1 as u32, ((1u64 << 32) - b0 - b1) as u32]
 }
 
+type D3 = [f64; 3];
+
+fn dot(a: D3, b: D3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross(a: D3, b: D3) -> D3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn unit(v: D3) -> D3 {
+    let l = dot(v, v).sqrt();
+    v.map(|x| x / l)
+}
+
+/// The record's triangle: its unit vertices (the library's `f32` ones, renormalized in
+/// `f64`) and the library's triangle (for its documented fallbacks and bound).
+fn spherical_reference(input: &[u32]) -> ([D3; 3], trisample::spherical::SphericalTriangle) {
+    let v: [[f32; 3]; 3] =
+        std::array::from_fn(|k| std::array::from_fn(|i| f32::from_bits(input[3 * k + i])));
+    let tri = trisample::spherical::SphericalTriangle::new(v[0], v[1], v[2]).expect("valid");
+    (tri.vertices().map(|p| unit(p.map(f64::from))), tri)
+}
+
+/// Van Oosterom–Strackee in f64, `2·atan2(|a·(b×c)|, 1 + a·b + b·c + c·a)`.
+fn van_oosterom([a, b, c]: [D3; 3]) -> f64 {
+    2.0 * dot(a, cross(b, c))
+        .abs()
+        .atan2(1.0 + dot(a, b) + dot(b, c) + dot(c, a))
+}
+
+/// Where an f64 inverse of Arvo's map is itself accurate to 1e-6: Arvo's construction
+/// (not a fallback), and not within 10^-3 of a hemisphere.
+fn arvo_is_well_conditioned(t: &trisample::spherical::SphericalTriangle) -> bool {
+    !t.uses_planar_fallback()
+        && !t.uses_hemisphere_fallback()
+        && !t.is_degenerate()
+        && t.hemisphere_deficit() > 1e-3
+}
+
+/// Arvo's construction inverted in f64, with the documented relabelling (a side whose
+/// unit ends add up to less than 0.25 becomes `ac`): `c'` is where the great circle
+/// through `b` and `w` meets the arc `ac`; `u0` = area(a, b, c') / area(a, b, c),
+/// `u1 = |w - b|² / |c' - b|²`.
+fn arvo_inverse(t: [D3; 3], w: D3) -> [f64; 2] {
+    let chord = |p: D3, q: D3| unit_sum(p, q);
+    let c = [chord(t[0], t[1]), chord(t[1], t[2]), chord(t[2], t[0])];
+    let most = (0..3).min_by(|&i, &j| c[i].total_cmp(&c[j])).unwrap();
+    let start = if c[most] < 0.25 { (most + 1) % 3 } else { 0 };
+    let [a, b, c] = [0, 1, 2].map(|k| t[(k + start) % 3]);
+    let mut cp = unit(cross(cross(b, w), cross(a, c)));
+    if dot(cp, [0, 1, 2].map(|i| a[i] + c[i])) < 0.0 {
+        cp = cp.map(|x| -x);
+    }
+    let u0 = van_oosterom([a, b, cp]) / van_oosterom([a, b, c]);
+    let d = |p: D3, q: D3| {
+        dot(
+            [0, 1, 2].map(|i| p[i] - q[i]),
+            [0, 1, 2].map(|i| p[i] - q[i]),
+        )
+    };
+    [u0, d(w, b) / d(cp, b)]
+}
+
+fn unit_sum(p: D3, q: D3) -> f64 {
+    let s = [0, 1, 2].map(|i| p[i] + q[i]);
+    dot(s, s).sqrt()
+}
+
 #[test]
 fn every_golden_line_agrees_with_an_independent_reference() {
     let text = generate();
@@ -265,9 +340,73 @@ fn every_golden_line_agrees_with_an_independent_reference() {
                 let want = lowbias32_plain(u ^ lowbias32_plain((!u).wrapping_add(0x9e37_79b9)));
                 assert_eq!(output[0], want, "{line}");
             }
+            "spherical::solid_angle" => {
+                let (t, _) = spherical_reference(&input);
+                let want = van_oosterom(t);
+                let got = f64::from(f32::from_bits(output[0]));
+                assert!(
+                    (got - want).abs() <= 4e-7 * want.max(1e-30),
+                    "{line}: {got} vs {want}"
+                );
+            }
+            "spherical::sample" | "spherical::sample_basu_owen" => {
+                let (t, tri) = spherical_reference(&input);
+                let w = output
+                    .iter()
+                    .map(|&x| f64::from(f32::from_bits(x)))
+                    .collect::<Vec<_>>();
+                let w = [w[0], w[1], w[2]];
+                assert!((dot(w, w).sqrt() - 1.0).abs() < 1e-6, "{line}: not unit");
+                let sign = f64::from(invariants::spherical::exact_orientation(tri.vertices()));
+                if !tri.is_degenerate() {
+                    let out = invariants::spherical::outside_oriented(t, sign, unit(w));
+                    let bound = invariants::spherical::containment_bound(&tri);
+                    assert!(
+                        out <= bound,
+                        "{line}: {out:e} rad outside (bound {bound:e})"
+                    );
+                }
+                // Near b (u1 → 0) the great circle through b and w is undefined.
+                let arvo = name == "spherical::sample" && arvo_is_well_conditioned(&tri);
+                if arvo && f32::from_bits(input[10]) > 1e-3 {
+                    let u = [input[9], input[10]].map(|x| f64::from(f32::from_bits(x)));
+                    // Arvo's construction, inverted in f64: the direction's sample.
+                    let r = arvo_inverse(t, unit(w));
+                    assert!(
+                        (r[0] - u[0]).abs() < 1e-5 && (r[1] - u[1]).abs() < 1e-5,
+                        "{line}: {r:?}"
+                    );
+                }
+            }
+            "spherical::invert" => {
+                let (t, tri) = spherical_reference(&input);
+                let u = output
+                    .iter()
+                    .map(|&x| f32::from_bits(x))
+                    .collect::<Vec<_>>();
+                assert!(u.iter().all(|x| (0.0..1.0).contains(x)), "{line}");
+                let w = [9, 10, 11].map(|i| f64::from(f32::from_bits(input[i])));
+                if arvo_is_well_conditioned(&tri) && u[1] > 1e-3 {
+                    let r = arvo_inverse(t, unit(w));
+                    let u = [u[0], u[1]].map(f64::from);
+                    assert!(
+                        (r[0] - u[0]).abs() < 1e-6 && (r[1] - u[1]).abs() < 1e-6,
+                        "{line}: {r:?}"
+                    );
+                }
+            }
             other => panic!("golden family {other} has no independent check: add one here"),
         }
     }
+    // The spherical triangles cover each construction.
+    let kinds = trisample_golden::SPHERICAL_TRIANGLES.map(|v| {
+        let t = trisample::spherical::SphericalTriangle::new(v[0], v[1], v[2]).unwrap();
+        (t.uses_planar_fallback(), t.uses_hemisphere_fallback(), t.hemisphere_deficit() < 1e-3)
+    });
+    assert!(kinds.contains(&(false, false, false)), "Arvo's map: {kinds:?}");
+    assert!(kinds.contains(&(true, false, false)), "planar fallback: {kinds:?}");
+    assert!(kinds.contains(&(false, true, true)), "hemisphere fallback: {kinds:?}");
+    assert!(kinds.contains(&(false, false, true)), "Arvo near a hemisphere: {kinds:?}");
     // Every family is present with its full set of inputs.
     assert!(families.values().all(|&n| n >= 1), "{families:?}");
     assert_eq!(

@@ -24,6 +24,7 @@ use trisample::basu_owen;
 use trisample::generators::radical_inverse::{van_der_corput_base2, van_der_corput_base4};
 use trisample::generators::random::{Pcg32, hash32, hash32_pair};
 use trisample::generators::sobol::sobol02;
+use trisample::spherical::SphericalTriangle;
 use trisample::triangle::{low_distortion, uniform};
 use trisample::{Barycentric, Barycentric64};
 
@@ -136,6 +137,74 @@ pub fn for_each_record(f: &mut dyn FnMut(&Record<'_>)) {
     sequence(f, "random::Pcg32::from_seed", &[7, 0], Pcg32::from_seed(7));
     word_map(f, "random::hash32", hash32);
     word_map(f, "random::hash32_pair", |u| hash32_pair(u, !u));
+    spherical(f);
+}
+
+/// Spherical triangles, one of each construction: the octant and a generic triangle
+/// (Arvo's map), a tiny one (the planar fallback), the near-hemisphere fuzz finding of
+/// issue 16 (Arvo's map in its ill-conditioned range) and one within `2^-26` of a
+/// hemisphere (the hemisphere fallback). Vertices as given (not unit length).
+pub const SPHERICAL_TRIANGLES: [[[f32; 3]; 3]; 5] = [
+    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+    [[0.2, 0.3, 0.9], [0.8, -0.1, 0.4], [-0.3, 0.7, 0.5]],
+    [[1.0, 0.0, 0.0], [1.0, 0.000_1, 0.0], [1.0, 0.0, 0.000_1]],
+    [
+        [33.0, 112.0, -4.0],
+        [-78.0, 48.0, 72.0],
+        [73.0, -73.0, -73.0],
+    ],
+    [
+        [1.0, 0.0, 1e-9],
+        [-0.5, 0.866_025_4, 1e-9],
+        [-0.5, -0.866_025_4, 1e-9],
+    ],
+];
+
+/// The `[u0, u1]` samples of the spherical records.
+pub const SPHERICAL_SAMPLES: [[f32; 2]; 4] =
+    [[0.0, 0.0], [0.5, 0.5], [0.25, 0.75], [0.999_999_9, 0.1]];
+
+/// `spherical::solid_angle`, `sample`, `sample_basu_owen` and `invert` (of the sampled
+/// directions) on [`SPHERICAL_TRIANGLES`]; inputs are the 9 vertex words first.
+fn spherical(f: &mut dyn FnMut(&Record<'_>)) {
+    for v in SPHERICAL_TRIANGLES {
+        let Ok(t) = SphericalTriangle::new(v[0], v[1], v[2]) else {
+            continue;
+        };
+        let mut input = [0u32; 12];
+        for (slot, x) in input.iter_mut().zip(v.iter().flatten()) {
+            *slot = x.to_bits();
+        }
+        f(&Record {
+            name: "spherical::solid_angle",
+            input: &input[..9],
+            output: &[t.solid_angle().to_bits()],
+        });
+        for u in SPHERICAL_SAMPLES {
+            input[9] = u[0].to_bits();
+            input[10] = u[1].to_bits();
+            let w = t.sample(u);
+            f(&Record {
+                name: "spherical::sample",
+                input: &input[..11],
+                output: &w.map(f32::to_bits),
+            });
+            input[9..12].copy_from_slice(&w.map(f32::to_bits));
+            f(&Record {
+                name: "spherical::invert",
+                input: &input[..12],
+                output: &t.invert(w).map(f32::to_bits),
+            });
+        }
+        for u in [0, 0x8000_0000, 0x1234_5678, u32::MAX] {
+            input[9] = u;
+            f(&Record {
+                name: "spherical::sample_basu_owen",
+                input: &input[..10],
+                output: &t.sample_basu_owen(u).map(f32::to_bits),
+            });
+        }
+    }
 }
 
 /// Writes every record as a line (`record\n`) to `w`.

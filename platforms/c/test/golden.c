@@ -221,6 +221,57 @@ static void generators(void) {
   }
 }
 
+/* tests/golden/generator.rs's SPHERICAL_TRIANGLES and SPHERICAL_SAMPLES, as bits. */
+static const uint32_t SPHERICAL_TRIANGLES[5][9] = {
+    {0x3f800000u, 0, 0, 0, 0x3f800000u, 0, 0, 0, 0x3f800000u},
+    {0x3e4ccccdu, 0x3e99999au, 0x3f666666u, 0x3f4ccccdu, 0xbdcccccdu, 0x3ecccccdu,
+     0xbe99999au, 0x3f333333u, 0x3f000000u},
+    {0x3f800000u, 0, 0, 0x3f800000u, 0x38d1b717u, 0, 0x3f800000u, 0, 0x38d1b717u},
+    {0x42040000u, 0x42e00000u, 0xc0800000u, 0xc29c0000u, 0x42400000u, 0x42900000u,
+     0x42920000u, 0xc2920000u, 0xc2920000u},
+    {0x3f800000u, 0, 0x3089705fu, 0xbf000000u, 0x3f5db3d7u, 0x3089705fu, 0xbf000000u,
+     0xbf5db3d7u, 0x3089705fu},
+};
+static const uint32_t SPHERICAL_SAMPLES[4][2] = {
+    {0, 0}, {0x3f000000u, 0x3f000000u}, {0x3e800000u, 0x3f400000u}, {0x3f7ffffeu, 0x3dcccccdu}};
+
+static void spherical(void) {
+  static const uint32_t BASU_OWEN[4] = {0, 0x80000000u, 0x12345678u, 0xffffffffu};
+  size_t k, j, i;
+  for (k = 0; k < 5; k++) {
+    trisample_spherical_triangle t;
+    uint32_t in[12], out[3];
+    float w[3], u[2], omega;
+    for (i = 0; i < 9; i++) in[i] = SPHERICAL_TRIANGLES[k][i];
+    for (i = 0; i < 3; i++) {
+      t.a[i] = from_bits(in[i]);
+      t.b[i] = from_bits(in[3 + i]);
+      t.c[i] = from_bits(in[6 + i]);
+    }
+    check(trisample_spherical_solid_angle(&t, &omega));
+    out[0] = to_bits(omega);
+    record("spherical::solid_angle", in, 9, out, 1);
+    for (j = 0; j < 4; j++) {
+      in[9] = SPHERICAL_SAMPLES[j][0];
+      in[10] = SPHERICAL_SAMPLES[j][1];
+      check(trisample_spherical_sample(&t, from_bits(in[9]), from_bits(in[10]), w));
+      for (i = 0; i < 3; i++) out[i] = to_bits(w[i]);
+      record("spherical::sample", in, 11, out, 3);
+      for (i = 0; i < 3; i++) in[9 + i] = out[i];
+      check(trisample_spherical_invert(&t, w, u));
+      out[0] = to_bits(u[0]);
+      out[1] = to_bits(u[1]);
+      record("spherical::invert", in, 12, out, 2);
+    }
+    for (j = 0; j < 4; j++) {
+      in[9] = BASU_OWEN[j];
+      check(trisample_spherical_sample_basu_owen(&t, BASU_OWEN[j], w));
+      for (i = 0; i < 3; i++) out[i] = to_bits(w[i]);
+      record("spherical::sample_basu_owen", in, 10, out, 3);
+    }
+  }
+}
+
 int main(void) {
   basu_owen();
   basu_owen_64();
@@ -230,6 +281,7 @@ int main(void) {
   two_d("low_distortion::sample", "low_distortion::invert", trisample_low_distortion_sample,
         trisample_low_distortion_invert);
   generators();
+  spherical();
   if (failures) {
     fprintf(stderr, "golden: %d C API calls failed\n", failures);
     return 1;

@@ -40,11 +40,11 @@ use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Strati
 use trisample::generators::{Generator, Sequence, collect_heapless};
 use trisample::spherical::{SphericalTriangle, solid_angle};
 use trisample::triangle::mapping::{self, BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
-use trisample::{Error, FixedTriangle, Triangle, TriangleError};
 use trisample::{
     Barycentric, Barycentric64, basu_owen, bits, low_distortion, sample_from_f32, sample_from_f64,
     sample_to_f32, uniform, vertices,
 };
+use trisample::{Error, FixedTriangle, Triangle, TriangleError};
 
 /// An input the optimiser knows nothing about.
 fn any<T>(x: T) -> T {
@@ -236,8 +236,14 @@ fn exercise() {
     keep(Barycentric::from_f32(any(0.0), any(0.0)));
     keep(Barycentric64::from_f64(any(0.0), any(0.0)));
     keep((p.to_f32(), p.to_f64()));
-    keep(mapping::sample_slice::<BasuOwen>(any(&samples[..]), any(&mut points[..])));
-    keep(mapping::invert_slice::<SquareRoot>(any(&points[..]), any(&mut pairs[..])));
+    keep(mapping::sample_slice::<BasuOwen>(
+        any(&samples[..]),
+        any(&mut points[..]),
+    ));
+    keep(mapping::invert_slice::<SquareRoot>(
+        any(&points[..]),
+        any(&mut pairs[..]),
+    ));
     keep(write!(Sink, "{}", Error::from(TriangleError::NonFinite)));
 
     // Generators.
@@ -292,7 +298,11 @@ fn exercise() {
     keep(r2.fill(any(&mut pairs[..])));
     keep(Stratified1d::new(rng.clone(), any(4)).fill(any(&mut samples[..])));
     keep(Stratified2d::new(rng.clone(), any(2), any(2)).collect_heapless::<4>());
-    keep(VanDerCorput4::new().iter_from(any(0)).fill(any(&mut samples[..])));
+    keep(
+        VanDerCorput4::new()
+            .iter_from(any(0))
+            .fill(any(&mut samples[..])),
+    );
 
     let variant = if any(false) {
         Variant::Pmj02Bn
@@ -337,7 +347,11 @@ fn exercise() {
     keep(solid_angle(v[0], v[1], v[2]));
     if let Ok(t) = SphericalTriangle::new(v[0], v[1], v[2]) {
         keep((t.vertices(), t.solid_angle(), t.uses_planar_fallback()));
-        keep((t.uses_hemisphere_fallback(), t.is_degenerate(), t.hemisphere_deficit()));
+        keep((
+            t.uses_hemisphere_fallback(),
+            t.is_degenerate(),
+            t.hemisphere_deficit(),
+        ));
         keep(t.sample(any([0.0; 2])));
         keep(t.invert(any([0.0; 3])));
         keep(t.pdf(any([0.0; 3])));
