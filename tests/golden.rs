@@ -401,12 +401,28 @@ fn every_golden_line_agrees_with_an_independent_reference() {
     // The spherical triangles cover each construction.
     let kinds = trisample_golden::SPHERICAL_TRIANGLES.map(|v| {
         let t = trisample::spherical::SphericalTriangle::new(v[0], v[1], v[2]).unwrap();
-        (t.uses_planar_fallback(), t.uses_hemisphere_fallback(), t.hemisphere_deficit() < 1e-3)
+        (
+            t.uses_planar_fallback(),
+            t.uses_hemisphere_fallback(),
+            t.hemisphere_deficit() < 1e-3,
+        )
     });
-    assert!(kinds.contains(&(false, false, false)), "Arvo's map: {kinds:?}");
-    assert!(kinds.contains(&(true, false, false)), "planar fallback: {kinds:?}");
-    assert!(kinds.contains(&(false, true, true)), "hemisphere fallback: {kinds:?}");
-    assert!(kinds.contains(&(false, false, true)), "Arvo near a hemisphere: {kinds:?}");
+    assert!(
+        kinds.contains(&(false, false, false)),
+        "Arvo's map: {kinds:?}"
+    );
+    assert!(
+        kinds.contains(&(true, false, false)),
+        "planar fallback: {kinds:?}"
+    );
+    assert!(
+        kinds.contains(&(false, true, true)),
+        "hemisphere fallback: {kinds:?}"
+    );
+    assert!(
+        kinds.contains(&(false, false, true)),
+        "Arvo near a hemisphere: {kinds:?}"
+    );
     // Every family is present with its full set of inputs.
     assert!(families.values().all(|&n| n >= 1), "{families:?}");
     assert_eq!(
