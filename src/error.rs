@@ -29,6 +29,7 @@ use crate::barycentric::BarycentricError;
 use crate::batch::LengthMismatch;
 use crate::generators::GeneratorError;
 use crate::generators::pmj::PmjError;
+use crate::mesh::MeshError;
 use crate::spherical::SphericalTriangleError;
 use crate::triangle::world::TriangleError;
 
@@ -49,6 +50,8 @@ pub enum Error {
     Triangle(TriangleError),
     /// Three directions do not make a spherical triangle.
     SphericalTriangle(SphericalTriangleError),
+    /// A mesh cannot be prepared or sampled as asked.
+    Mesh(MeshError),
 }
 
 macro_rules! from {
@@ -84,6 +87,7 @@ from!(
     Pmj(PmjError),
     Triangle(TriangleError),
     SphericalTriangle(SphericalTriangleError),
+    Mesh(MeshError),
 );
 
 #[cfg(test)]
@@ -94,7 +98,7 @@ mod tests {
 
     #[test]
     fn every_family_error_converts_and_keeps_its_message_and_source() {
-        let cases: [(Error, std::string::String); 6] = [
+        let cases: [(Error, std::string::String); 7] = [
             (
                 LengthMismatch {
                     input: 1,
@@ -127,6 +131,7 @@ mod tests {
                 SphericalTriangleError::ZeroLength.into(),
                 SphericalTriangleError::ZeroLength.to_string(),
             ),
+            (MeshError::ZeroArea.into(), MeshError::ZeroArea.to_string()),
         ];
         for (e, message) in cases {
             assert_eq!(e.to_string(), message);

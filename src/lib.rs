@@ -8,6 +8,7 @@ mod batch;
 pub mod bits;
 mod error;
 pub mod generators;
+pub mod mesh;
 mod sample_format;
 pub mod spherical;
 pub mod triangle;
@@ -16,6 +17,7 @@ pub use barycentric::{Barycentric, Barycentric64, BarycentricError};
 pub use batch::LengthMismatch;
 pub use error::Error;
 pub use fixed;
+pub use mesh::{Mesh, MeshError, MeshSample};
 /// The `heapless` the generators' `heapless::Vec` helpers use (version 0.9), so that a
 /// crate on another `heapless` can name the same types.
 pub use heapless;
