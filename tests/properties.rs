@@ -8,8 +8,8 @@
 mod invariants;
 
 use invariants::{
-    barycentric, basu_owen, bits, generators, low_distortion, sample_format, sequences, spherical,
-    uniform, vertices,
+    barycentric, basu_owen, bits, generators, low_distortion, mesh, sample_format, sequences,
+    spherical, uniform, vertices,
 };
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
@@ -76,8 +76,59 @@ fn word64() -> impl Strategy<Value = u64> {
     ]
 }
 
+/// A small mesh: positions from small integers (as f32 bit patterns and as i32), often
+/// degenerate, and indices mostly in range.
+fn small_mesh() -> impl Strategy<Value = (Vec<[i32; 3]>, Vec<[u32; 3]>)> {
+    (1..8usize).prop_flat_map(|p| {
+        (
+            prop::collection::vec(prop::array::uniform3(-4..5i32), p),
+            prop::collection::vec(
+                prop::array::uniform3(prop_oneof![20 => 0..p as u32, 1 => any::<u32>()]),
+                0..10,
+            ),
+        )
+    })
+}
+
 proptest! {
     #![proptest_config(config())]
+
+    #[test]
+    fn mesh_f32_small_integers_prepare_sample_and_apportion(
+        (pos, idx) in small_mesh(),
+        extra in 0..3usize,
+        samples in prop::collection::vec(word64(), 0..8),
+        n in 0..300u16,
+    ) {
+        let bits: Vec<[u32; 3]> = pos.iter().map(|p| p.map(|x| (x as f32).to_bits())).collect();
+        let table_len = (idx.len() + extra).saturating_sub(1);
+        mesh::f32_mesh(&bits, &idx, table_len, &samples, n);
+        mesh::f32_mesh(&bits, &idx, idx.len() + extra, &samples, n);
+    }
+
+    #[test]
+    fn mesh_f32_any_bits_prepare_and_sample(
+        pos in prop::collection::vec(prop::array::uniform3(word()), 1..6),
+        idx in prop::collection::vec(prop::array::uniform3(0..6u32), 1..6),
+        samples in prop::collection::vec(word64(), 0..8),
+        n in 0..100u16,
+    ) {
+        mesh::f32_mesh(&pos, &idx, idx.len(), &samples, n);
+    }
+
+    #[test]
+    fn mesh_i32_prepare_sample_and_apportion(
+        (pos, idx) in small_mesh(),
+        big in prop::collection::vec(prop::array::uniform3(word()), 0..4),
+        samples in prop::collection::vec(word64(), 0..8),
+        n in 0..300u16,
+    ) {
+        mesh::i32_mesh(&pos, &idx, idx.len(), &samples, n);
+        let mut wide = pos.clone();
+        wide.extend(big.iter().map(|v| v.map(|x| x as i32)));
+        mesh::i32_mesh(&wide, &idx, idx.len(), &samples, n);
+        mesh::table_len(idx.len());
+    }
 
     #[test]
     fn barycentric_constructors_enforce_the_exact_sum(a in word(), b in word(), c in word()) {

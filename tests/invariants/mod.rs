@@ -16,6 +16,7 @@ pub mod basu_owen;
 pub mod bits;
 pub mod generators;
 pub mod low_distortion;
+pub mod mesh;
 pub mod sample_format;
 pub mod sequences;
 pub mod slices;
