@@ -13,8 +13,8 @@ use trisample::generators::scramble::Randomization;
 pub mod invariants;
 
 use invariants::{
-    barycentric, basu_owen, bits, generators, low_distortion, sample_format, sequences, spherical,
-    uniform, vertices,
+    barycentric, basu_owen, bits, generators, low_distortion, mesh, sample_format, sequences,
+    spherical, uniform, vertices,
 };
 
 /// Integer entry points: samples, points (from any two words) and raw triples.
@@ -288,6 +288,88 @@ impl Spherical {
             &Self::Triangle(v, u, s, w) => spherical::triangle(v, u, s, w),
             &Self::SmallIntegers(v, u, s, w) => spherical::triangle(bits(v), u, s, w),
             Self::Slices(v, samples, len) => spherical::slices(bits(*v), samples, (*len).into()),
+        }
+    }
+}
+
+/// Meshes from arbitrary positions (f32 bit patterns, small integers, i32), indices
+/// (in and out of range), table lengths, samples and point counts.
+#[derive(Arbitrary, Debug)]
+pub enum Mesh {
+    F32Bits {
+        positions: Vec<[u32; 3]>,
+        indices: Vec<[u32; 3]>,
+        table_slack: i8,
+        samples: Vec<u64>,
+        n: u8,
+    },
+    /// Small-integer positions and indices taken modulo the position count plus one:
+    /// mostly valid meshes, with degenerate triangles and the odd bad index.
+    SmallIntegers {
+        positions: Vec<[i8; 3]>,
+        indices: Vec<[u8; 3]>,
+        samples: Vec<u64>,
+        n: u16,
+    },
+    I32 {
+        positions: Vec<[i32; 3]>,
+        indices: Vec<[u8; 3]>,
+        samples: Vec<u64>,
+        n: u8,
+    },
+}
+
+impl Mesh {
+    pub fn check(&self) {
+        // Keep one input cheap: the checks are linear in the triangles and in `n`.
+        let cap = |v: &[u64]| v.iter().take(16).copied().collect::<Vec<_>>();
+        match self {
+            Self::F32Bits {
+                positions,
+                indices,
+                table_slack,
+                samples,
+                n,
+            } => {
+                let indices = &indices[..indices.len().min(64)];
+                let len = indices.len().saturating_add_signed((*table_slack).into());
+                mesh::f32_mesh(positions, indices, len, &cap(samples), (*n).into());
+            }
+            Self::SmallIntegers {
+                positions,
+                indices,
+                samples,
+                n,
+            } => {
+                let m = positions.len() as u32 + 1;
+                let idx: Vec<[u32; 3]> = indices
+                    .iter()
+                    .take(64)
+                    .map(|t| t.map(|k| u32::from(k) % m))
+                    .collect();
+                let f: Vec<[u32; 3]> = positions
+                    .iter()
+                    .map(|p| p.map(|x| f32::from(x).to_bits()))
+                    .collect();
+                let n = n % 2048;
+                mesh::f32_mesh(&f, &idx, idx.len(), &cap(samples), n);
+                let i: Vec<[i32; 3]> = positions.iter().map(|p| p.map(i32::from)).collect();
+                mesh::i32_mesh(&i, &idx, idx.len(), &cap(samples), n);
+            }
+            Self::I32 {
+                positions,
+                indices,
+                samples,
+                n,
+            } => {
+                let m = positions.len() as u32 + 1;
+                let idx: Vec<[u32; 3]> = indices
+                    .iter()
+                    .take(64)
+                    .map(|t| t.map(|k| u32::from(k) % m))
+                    .collect();
+                mesh::i32_mesh(positions, &idx, idx.len(), &cap(samples), (*n).into());
+            }
         }
     }
 }

@@ -24,6 +24,7 @@ use trisample::basu_owen;
 use trisample::generators::radical_inverse::{van_der_corput_base2, van_der_corput_base4};
 use trisample::generators::random::{Pcg32, hash32, hash32_pair};
 use trisample::generators::sobol::sobol02;
+use trisample::mesh::{Mesh, MeshSample};
 use trisample::triangle::{low_distortion, uniform};
 use trisample::{Barycentric, Barycentric64};
 
@@ -136,6 +137,118 @@ pub fn for_each_record(f: &mut dyn FnMut(&Record<'_>)) {
     sequence(f, "random::Pcg32::from_seed", &[7, 0], Pcg32::from_seed(7));
     word_map(f, "random::hash32", hash32);
     word_map(f, "random::hash32_pair", |u| hash32_pair(u, !u));
+    meshes(f);
+}
+
+/// The golden mesh with `f32` positions: tilted, uneven triangles (irrational areas, so
+/// `sqrt` and the prefix sums are exercised) and one of zero area (index 4).
+pub const MESH_POSITIONS: [[f32; 3]; 7] = [
+    [0.0, 0.0, 0.0],
+    [1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [0.3, 0.7, 2.5],
+    [-1.25, 0.5, 0.125],
+    [3.0, -2.0, 1.1],
+];
+
+/// The golden mesh with `i32` positions (a different shape, in 16.16-like units).
+pub const MESH_POSITIONS_I32: [[i32; 3]; 7] = [
+    [0, 0, 0],
+    [65_536, 0, 0],
+    [0, 65_536, 0],
+    [0, 0, 65_536],
+    [-20_000, 45_875, 163_840],
+    [-81_920, 32_768, 8_192],
+    [196_608, -131_072, 72_090],
+];
+
+/// The golden mesh's triangles (shared by both position sets).
+pub const MESH_INDICES: [[u32; 3]; 7] = [
+    [0, 1, 2],
+    [0, 1, 3],
+    [1, 2, 3],
+    [3, 4, 5],
+    [0, 0, 4],
+    [2, 5, 6],
+    [4, 5, 6],
+];
+
+/// The point counts the apportionment is recorded for.
+pub const MESH_COUNTS: [u32; 6] = [1, 7, 100, 1000, 1024, 65_536];
+
+fn mesh_sample_words<const N: usize>(s: &MeshSample<[u32; N]>) -> [u32; 10] {
+    let b = bary64_words(s.barycentric);
+    let mut out = [0u32; 10];
+    out[0] = s.triangle as u32;
+    for (o, w) in out.iter_mut().skip(1).zip(b.iter().chain(s.point.iter())) {
+        *o = *w;
+    }
+    out
+}
+
+/// `mesh::Mesh::new` (the table), `sample` at [`samples_64`] and `apportion` at
+/// [`MESH_COUNTS`], on both golden meshes. A mesh line's output is the triangle, the
+/// six words of the 64-bit barycentrics and the point (`f32` bits or `i32` as `u32`).
+fn meshes(f: &mut dyn FnMut(&Record<'_>)) {
+    let mut table = [0u64; MESH_INDICES.len()];
+    if let Ok(m) = Mesh::new(&MESH_POSITIONS, &MESH_INDICES, &mut table) {
+        mesh_records(f, ["mesh::table", "mesh::sample", "mesh::apportion"], &m, |p| {
+            p.map(f32::to_bits)
+        });
+    }
+    let mut table = [0u64; MESH_INDICES.len()];
+    if let Ok(m) = Mesh::new(&MESH_POSITIONS_I32, &MESH_INDICES, &mut table) {
+        mesh_records(
+            f,
+            ["mesh::table_i32", "mesh::sample_i32", "mesh::apportion_i32"],
+            &m,
+            |p| p.map(|x| x as u32),
+        );
+    }
+}
+
+fn mesh_records<V: trisample::mesh::Vertex>(
+    f: &mut dyn FnMut(&Record<'_>),
+    names: [&'static str; 3],
+    m: &Mesh<'_, V>,
+    words: fn(V) -> [u32; 3],
+) {
+    let mut out = [0u32; 2 * MESH_INDICES.len() + 2];
+    let area = split(m.total_area().to_bits());
+    out[0] = area[0];
+    out[1] = area[1];
+    for (o, &e) in out[2..].chunks_mut(2).zip(m.table()) {
+        o.copy_from_slice(&split(e));
+    }
+    f(&Record {
+        name: names[0],
+        input: &[MESH_INDICES.len() as u32],
+        output: &out,
+    });
+    for u in samples_64().chain([0, u64::MAX, 1 << 63]) {
+        let s = m.sample(u);
+        let s = MeshSample {
+            triangle: s.triangle,
+            barycentric: s.barycentric,
+            point: words(s.point),
+        };
+        f(&Record {
+            name: names[1],
+            input: &split(u),
+            output: &mesh_sample_words(&s),
+        });
+    }
+    for n in MESH_COUNTS {
+        let mut counts = [0u64; MESH_INDICES.len()];
+        if m.apportion(n.into(), &mut counts).is_ok() {
+            f(&Record {
+                name: names[2],
+                input: &[n],
+                output: &counts.map(|c| c as u32),
+            });
+        }
+    }
 }
 
 /// Writes every record as a line (`record\n`) to `w`.

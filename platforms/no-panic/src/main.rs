@@ -38,6 +38,7 @@ use trisample::generators::scramble::{
 use trisample::generators::sobol::{Sobol02, sobol_dimension1, sobol02};
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
 use trisample::generators::{Sequence, collect_heapless};
+use trisample::mesh::{self, Mesh, MeshError};
 use trisample::spherical::{SphericalTriangle, solid_angle};
 use trisample::triangle::mapping::{self, BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
 use trisample::{Error, FixedTriangle, Triangle, TriangleError};
@@ -237,6 +238,12 @@ fn exercise() {
     keep(mapping::invert_slice::<SquareRoot>(any(&points[..]), any(&mut pairs[..])));
     keep(write!(Sink, "{}", Error::from(TriangleError::NonFinite)));
 
+    // Meshes, f32 and i32 positions.
+    mesh_calls::<[f32; 3]>(any(&[[0.0f32; 3]; 4][..]));
+    mesh_calls::<[i32; 3]>(any(&[[0i32; 3]; 4][..]));
+    keep(mesh::table_len(any(0)));
+    display(Error::from(MeshError::ZeroArea));
+
     // Generators.
     let mut rng = Pcg32::new(any(0), any(0));
     keep(Pcg32::from_seed(any(0)));
@@ -366,6 +373,30 @@ fn exercise() {
 
     #[cfg(feature = "deliberate-panic")]
     keep(any(None::<u32>).unwrap());
+}
+
+fn mesh_calls<V: mesh::Vertex>(positions: &[V]) {
+    let indices = any(&[[0u32, 1, 2], [1, 2, 3], [0, 0, 3]][..]);
+    let mut table = any([0u64; 3]);
+    match Mesh::new(positions, indices, any(&mut table[..])) {
+        Ok(m) => {
+            keep((m.triangle_count(), m.total_area(), m.pdf(), m.table()));
+            keep((m.weight(any(0)), m.digits(any(0)), m.min_digits()));
+            keep(m.triangle(any(0)));
+            keep(m.locate(any(0)));
+            let s = m.sample(any(0));
+            keep(s);
+            keep(m.sample_triangle(any(0), any(0)));
+            let mut out = any([s; 8]);
+            keep(m.sample_slice(any(&[0u64; 8][..]), any(&mut out[..])));
+            let mut counts = any([0u64; 3]);
+            keep(m.apportion(any(0), any(&mut counts[..])));
+            if let Err(e) = m.sample_exact(any(0), any(0), any(&mut counts[..]), any(&mut out[..])) {
+                display(e);
+            }
+        }
+        Err(e) => display(e),
+    }
 }
 
 #[unsafe(no_mangle)]
