@@ -17,10 +17,10 @@ pub use barycentric::{Barycentric, Barycentric64, BarycentricError};
 pub use batch::LengthMismatch;
 pub use error::Error;
 pub use fixed;
-pub use mesh::{Mesh, MeshError, MeshSample};
 /// The `heapless` the generators' `heapless::Vec` helpers use (version 0.9), so that a
 /// crate on another `heapless` can name the same types.
 pub use heapless;
+pub use mesh::{Mesh, MeshError, MeshSample};
 pub use sample_format::{sample_from_f32, sample_from_f64, sample_to_f32};
 pub use triangle::mapping::Mapping;
 pub use triangle::world::{FixedTriangle, Triangle, TriangleError};

@@ -533,6 +533,11 @@ fn corners<V: Vertex>(positions: &[V], tri: &[u32; 3], i: usize) -> Result<[V; 3
 }
 
 fn get_corners<V: Vertex>(positions: &[V], tri: &[u32; 3]) -> Option<[V; 3]> {
-    let get = |k: u32| usize::try_from(k).ok().and_then(|k| positions.get(k)).copied();
+    let get = |k: u32| {
+        usize::try_from(k)
+            .ok()
+            .and_then(|k| positions.get(k))
+            .copied()
+    };
     Some([get(tri[0])?, get(tri[1])?, get(tri[2])?])
 }

@@ -277,18 +277,34 @@ fn every_golden_line_agrees_with_an_independent_reference() {
                 mesh_tables.insert(name, table);
             }
             "mesh::sample" | "mesh::sample_i32" => {
-                let key = if name == "mesh::sample" { "mesh::table" } else { "mesh::table_i32" };
-                check_mesh_sample(&mesh_tables[key][1..], join(input[0], input[1]), &output, name == "mesh::sample");
+                let key = if name == "mesh::sample" {
+                    "mesh::table"
+                } else {
+                    "mesh::table_i32"
+                };
+                check_mesh_sample(
+                    &mesh_tables[key][1..],
+                    join(input[0], input[1]),
+                    &output,
+                    name == "mesh::sample",
+                );
             }
             "mesh::apportion" | "mesh::apportion_i32" => {
-                let key = if name == "mesh::apportion" { "mesh::table" } else { "mesh::table_i32" };
+                let key = if name == "mesh::apportion" {
+                    "mesh::table"
+                } else {
+                    "mesh::table_i32"
+                };
                 let table = &mesh_tables[key][1..];
                 let n = u64::from(input[0]);
                 let weights: Vec<u64> = (0..table.len())
                     .map(|i| table[i] - if i == 0 { 0 } else { table[i - 1] })
                     .collect();
                 // Largest remainder by sorting, the textbook way.
-                let quota: Vec<u128> = weights.iter().map(|&q| u128::from(n) * u128::from(q)).collect();
+                let quota: Vec<u128> = weights
+                    .iter()
+                    .map(|&q| u128::from(n) * u128::from(q))
+                    .collect();
                 let mut want: Vec<u64> = quota.iter().map(|q| (q >> 63) as u64).collect();
                 let extra = n - want.iter().sum::<u64>();
                 let mut order: Vec<usize> = (0..weights.len()).collect();
@@ -346,14 +362,19 @@ fn gram_area(t: [[f64; 3]; 3]) -> f64 {
     let e0: [f64; 3] = std::array::from_fn(|i| a[i] - c[i]);
     let e1: [f64; 3] = std::array::from_fn(|i| b[i] - c[i]);
     let d = |x: &[f64; 3], y: &[f64; 3]| (0..3).map(|i| x[i] * y[i]).sum::<f64>();
-    0.5 * (d(&e0, &e0) * d(&e1, &e1) - d(&e0, &e1).powi(2)).max(0.0).sqrt()
+    0.5 * (d(&e0, &e0) * d(&e1, &e1) - d(&e0, &e1).powi(2))
+        .max(0.0)
+        .sqrt()
 }
 
 /// The recorded total area and cumulative weights against the reference areas.
 fn check_mesh_table(table: &[u64], areas: &[f64]) {
     let total: f64 = areas.iter().sum();
     let recorded = f64::from_bits(table[0]);
-    assert!((recorded - total).abs() <= total * 1e-14, "{recorded} vs {total}");
+    assert!(
+        (recorded - total).abs() <= total * 1e-14,
+        "{recorded} vs {total}"
+    );
     let ends = &table[1..];
     assert_eq!(ends.len(), areas.len());
     assert_eq!(ends[ends.len() - 1], 1 << 63);
@@ -361,9 +382,16 @@ fn check_mesh_table(table: &[u64], areas: &[f64]) {
     for (i, (&e, a)) in ends.iter().zip(areas).enumerate() {
         running += a;
         let want = running / total * 2f64.powi(63);
-        assert!((e as f64 - want).abs() <= 2f64.powi(63) * 1e-14, "end {i}: {e} vs {want}");
+        assert!(
+            (e as f64 - want).abs() <= 2f64.powi(63) * 1e-14,
+            "end {i}: {e} vs {want}"
+        );
         if *a == 0.0 {
-            assert_eq!(e, if i == 0 { 0 } else { ends[i - 1] }, "zero-area triangle {i}");
+            assert_eq!(
+                e,
+                if i == 0 { 0 } else { ends[i - 1] },
+                "zero-area triangle {i}"
+            );
         }
     }
 }
@@ -375,18 +403,30 @@ fn check_mesh_sample(ends: &[u64], u: u64, output: &[u32], float: bool) {
     let t = output[0] as usize;
     let start = u128::from(if t == 0 { 0 } else { ends[t - 1] }) * 2;
     let end = u128::from(ends[t]) * 2;
-    assert!(start <= u128::from(u) && u128::from(u) < end, "{u:x} not in triangle {t}");
+    assert!(
+        start <= u128::from(u) && u128::from(u) < end,
+        "{u:x} not in triangle {t}"
+    );
     let s = (((u128::from(u) - start) << 64) / (end - start)) as u64;
-    let b: Vec<u128> = output[1..7].chunks(2).map(|c| join(c[0], c[1]).into()).collect();
+    let b: Vec<u128> = output[1..7]
+        .chunks(2)
+        .map(|c| join(c[0], c[1]).into())
+        .collect();
     check_centroid(s, [b[0], b[1], b[2]], 32);
     let tri = trisample_golden::MESH_INDICES[t];
-    let w = b.iter().map(|&x| x as f64 / 2f64.powi(64)).collect::<Vec<_>>();
+    let w = b
+        .iter()
+        .map(|&x| x as f64 / 2f64.powi(64))
+        .collect::<Vec<_>>();
     for k in 0..3 {
         if float {
             let v = tri.map(|i| f64::from(trisample_golden::MESH_POSITIONS[i as usize][k]));
             let want = w[0] * v[0] + w[1] * v[1] + w[2] * v[2];
             let got = f64::from(f32::from_bits(output[7 + k]));
-            assert!((got - want).abs() <= want.abs() * 2f64.powi(-23) + 1e-12, "{got} {want}");
+            assert!(
+                (got - want).abs() <= want.abs() * 2f64.powi(-23) + 1e-12,
+                "{got} {want}"
+            );
         } else {
             // Exact: Σ bᵢ·vᵢ in i128, rounded to nearest with ties up.
             let v = tri.map(|i| i128::from(trisample_golden::MESH_POSITIONS_I32[i as usize][k]));

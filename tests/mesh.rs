@@ -35,7 +35,9 @@ fn area_f64(t: [[f32; 3]; 3]) -> f64 {
     let e0: [f64; 3] = std::array::from_fn(|i| a[i] - c[i]);
     let e1: [f64; 3] = std::array::from_fn(|i| b[i] - c[i]);
     let d = |x: &[f64; 3], y: &[f64; 3]| (0..3).map(|i| x[i] * y[i]).sum::<f64>();
-    0.5 * (d(&e0, &e0) * d(&e1, &e1) - d(&e0, &e1).powi(2)).max(0.0).sqrt()
+    0.5 * (d(&e0, &e0) * d(&e1, &e1) - d(&e0, &e1).powi(2))
+        .max(0.0)
+        .sqrt()
 }
 
 fn corners(pos: &[[f32; 3]], t: [u32; 3]) -> [[f32; 3]; 3] {
@@ -60,14 +62,22 @@ fn bary_f64(t: [[f32; 3]; 3], p: [f32; 3]) -> [f64; 3] {
 
 #[test]
 fn square_table_is_exact_and_zero_area_is_never_chosen() {
-    let pos = [[0.0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]];
+    let pos = [
+        [0.0f32, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [1.0, 1.0, 0.0],
+        [0.0, 1.0, 0.0],
+    ];
     let idx = [[0u32, 1, 2], [0, 2, 0], [0, 2, 3]];
     let mut table = [0u64; 4];
     let m = Mesh::new(&pos, &idx, &mut table).unwrap();
     assert_eq!(m.table(), &[1 << 62, 1 << 62, 1 << 63]);
     assert_eq!(table[3], 0, "only the prefix is written");
     let m = Mesh::new(&pos, &idx, &mut table).unwrap();
-    assert_eq!((m.weight(0), m.weight(1), m.weight(2)), (1 << 62, 0, 1 << 62));
+    assert_eq!(
+        (m.weight(0), m.weight(1), m.weight(2)),
+        (1 << 62, 0, 1 << 62)
+    );
     assert_eq!((m.digits(0), m.digits(1), m.min_digits()), (31, 0, 31));
     for u in [0, (1 << 63) - 1, 1 << 63, u64::MAX] {
         assert_ne!(m.sample(u).triangle, 1);
@@ -114,10 +124,16 @@ fn every_triangle_gets_its_share_of_a_van_der_corput_block_within_one() {
                 let want = f64::from(n) * areas[i] / total;
                 let slack = 1e-9 * f64::from(n);
                 assert!((f64::from(plain[i]) - want).abs() < 1.0 + slack, "{k} {i}");
-                assert!((f64::from(rotated[i]) - want).abs() < 1.0 + slack, "{k} {set} {i}");
+                assert!(
+                    (f64::from(rotated[i]) - want).abs() < 1.0 + slack,
+                    "{k} {set} {i}"
+                );
                 // An Owen scramble keeps one point per cell, not equal spacing: an
                 // interval cut through two cells at its ends is off by less than two.
-                assert!((f64::from(scrambled[i]) - want).abs() < 2.0 + slack, "{k} {i}");
+                assert!(
+                    (f64::from(scrambled[i]) - want).abs() < 2.0 + slack,
+                    "{k} {i}"
+                );
                 if areas[i] == 0.0 {
                     assert_eq!(plain[i] + rotated[i] + scrambled[i], 0);
                 }
@@ -128,7 +144,10 @@ fn every_triangle_gets_its_share_of_a_van_der_corput_block_within_one() {
 
 /// Largest remainder by sorting (the textbook algorithm) on the mesh's weights.
 fn apportion_reference(weights: &[u64], n: u64) -> Vec<u64> {
-    let quota: Vec<u128> = weights.iter().map(|&q| u128::from(n) * u128::from(q)).collect();
+    let quota: Vec<u128> = weights
+        .iter()
+        .map(|&q| u128::from(n) * u128::from(q))
+        .collect();
     let mut counts: Vec<u64> = quota.iter().map(|q| (q >> 63) as u64).collect();
     let extra = n - counts.iter().sum::<u64>();
     let mut order: Vec<usize> = (0..weights.len()).collect();
@@ -157,7 +176,10 @@ fn exactly_n_points_apportioned_by_largest_remainder_and_stratified() {
             assert!((counts[i] as f64 - want).abs() < 1.0 + 1e-9 * n as f64);
         }
         let mut out = vec![m.sample(0); n as usize];
-        assert_eq!(m.sample_exact(n, 12345, &mut counts, &mut out), Ok(n as usize));
+        assert_eq!(
+            m.sample_exact(n, 12345, &mut counts, &mut out),
+            Ok(n as usize)
+        );
         let mut start = 0;
         for (i, &c) in counts.iter().enumerate() {
             let pts = &out[start..start + c as usize];
@@ -173,11 +195,18 @@ fn exactly_n_points_apportioned_by_largest_remainder_and_stratified() {
             let mut per_cell = vec![0u64; cells];
             for p in pts {
                 let s = basu_owen::invert_64(p.barycentric);
-                let cell = if j == 0 { 0 } else { (s >> (64 - 2 * j)) as usize };
+                let cell = if j == 0 {
+                    0
+                } else {
+                    (s >> (64 - 2 * j)) as usize
+                };
                 per_cell[cell] += 1;
             }
             let lo = c / cells as u64;
-            assert!(per_cell.iter().all(|&x| x == lo || x == lo + 1), "{per_cell:?}");
+            assert!(
+                per_cell.iter().all(|&x| x == lo || x == lo + 1),
+                "{per_cell:?}"
+            );
         }
     }
 }
@@ -186,7 +215,10 @@ fn exactly_n_points_apportioned_by_largest_remainder_and_stratified() {
 fn fixed_point_positions_sample_exactly_like_the_float_ones_on_integers() {
     let (posf, idx) = uneven();
     // The same mesh scaled to integers, both ways.
-    let posi: Vec<[i32; 3]> = posf.iter().map(|p| p.map(|x| (x * 1024.0).round() as i32)).collect();
+    let posi: Vec<[i32; 3]> = posf
+        .iter()
+        .map(|p| p.map(|x| (x * 1024.0).round() as i32))
+        .collect();
     let posf: Vec<[f32; 3]> = posi.iter().map(|p| p.map(|x| x as f32)).collect();
     let (mut ti, mut tf) = (vec![0; idx.len()], vec![0; idx.len()]);
     let mi = Mesh::new(&posi, &idx, &mut ti).unwrap();
@@ -210,7 +242,10 @@ fn every_bad_mesh_gets_its_error() {
     let pos = [[0.0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
     let ok = [[0u32, 1, 2]];
     let mut table = [0u64; 2];
-    assert_eq!(Mesh::new(&pos, &[], &mut table).unwrap_err(), MeshError::Empty);
+    assert_eq!(
+        Mesh::new(&pos, &[], &mut table).unwrap_err(),
+        MeshError::Empty
+    );
     assert_eq!(
         Mesh::new(&pos, &[[0, 1, 1], [2, 2, 2]], &mut table).unwrap_err(),
         MeshError::ZeroArea
@@ -281,7 +316,10 @@ fn a_million_small_triangles_still_leave_many_digits() {
         .flat_map(|y| (0..side / 2).map(move |x| (x, y)))
         .flat_map(|(x, y)| {
             let (x0, x1) = (2 * x, 2 * x + 1);
-            [[at(x0, y), at(x1, y), at(x0, y + 1)], [at(x1, y), at(x1, y + 1), at(x0, y + 1)]]
+            [
+                [at(x0, y), at(x1, y), at(x0, y + 1)],
+                [at(x1, y), at(x1, y + 1), at(x0, y + 1)],
+            ]
         })
         .collect();
     assert_eq!(idx.len(), 1 << 20);

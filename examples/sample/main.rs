@@ -7,6 +7,7 @@
 //! cargo run --release --example sample -- map spherical --tri "1 0 0 0 1 0 0 0 1" < u0 u1 → x y z
 //! cargo run --release --example sample -- points vdc4 --count 16 --sets 2 --owen4
 //! cargo run --release --example sample -- throughput basu-owen [--count N]
+//! cargo run --release --example sample -- mesh --obj bunny.obj --count 1024 --sets 4
 //! cargo run --release --example sample -- --help   # also `map --help`, `points --help`, …
 //! ```
 //!
@@ -20,6 +21,7 @@
 mod basu_owen_cmd;
 mod io;
 mod mappings_cmd;
+mod mesh_cmd;
 mod points_cmd;
 mod throughput_cmd;
 
@@ -47,11 +49,14 @@ commands:
                        `ns_per_sample X` last; mappings: basu-owen, basu-owen-f32, uniform,
                        uniform-f32, low-distortion, low-distortion-f32, arvo,
                        spherical-basu-owen (both on the octant)
+  mesh --obj FILE --count N [--sets K] [--seed S] [--cp | --exact | --random]
+                       points on a whole OBJ mesh, `set index triangle b0 b1 b2 x y z`
+                       (see `sample mesh --help`)
   help                 this text (also `--help` or `-h`, after any command)
 errors: a bad input line exits with status 1, a bad command line with status 2";
 
 /// The commands, in the order the usage lists them.
-const COMMANDS: &[&str] = &["map", "invert", "points", "throughput", "help"];
+const COMMANDS: &[&str] = &["map", "invert", "points", "throughput", "mesh", "help"];
 
 /// What `map` and `invert` accept after the command.
 const MAPPINGS: &[&str] = &[
@@ -109,6 +114,19 @@ fn main() -> ExitCode {
                 return usage_error(&format!("points: {message}"), "sample points --help");
             }
         },
+        ["mesh", rest @ ..] => {
+            if rest.iter().any(|a| is_help(a)) || rest == ["help"] {
+                println!("{}", mesh_cmd::USAGE);
+                return ExitCode::SUCCESS;
+            }
+            match mesh_cmd::run(rest) {
+                Ok(()) => Ok(()),
+                Err(mesh_cmd::Error::Run(message)) => Err(io::LineError { line: 0, message }),
+                Err(mesh_cmd::Error::Usage(message)) => {
+                    return usage_error(&format!("mesh: {message}"), "sample mesh --help");
+                }
+            }
+        }
         ["throughput", rest @ ..] => {
             if rest.iter().any(|a| is_help(a)) || rest == ["help"] {
                 println!("{}", throughput_cmd::USAGE);

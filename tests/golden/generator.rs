@@ -193,9 +193,12 @@ fn mesh_sample_words<const N: usize>(s: &MeshSample<[u32; N]>) -> [u32; 10] {
 fn meshes(f: &mut dyn FnMut(&Record<'_>)) {
     let mut table = [0u64; MESH_INDICES.len()];
     if let Ok(m) = Mesh::new(&MESH_POSITIONS, &MESH_INDICES, &mut table) {
-        mesh_records(f, ["mesh::table", "mesh::sample", "mesh::apportion"], &m, |p| {
-            p.map(f32::to_bits)
-        });
+        mesh_records(
+            f,
+            ["mesh::table", "mesh::sample", "mesh::apportion"],
+            &m,
+            |p| p.map(f32::to_bits),
+        );
     }
     let mut table = [0u64; MESH_INDICES.len()];
     if let Ok(m) = Mesh::new(&MESH_POSITIONS_I32, &MESH_INDICES, &mut table) {

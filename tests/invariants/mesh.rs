@@ -79,7 +79,10 @@ fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug>(
         assert!(i < t);
         let start = u128::from(if i == 0 { 0 } else { table[i - 1] }) * 2;
         let end = u128::from(table[i]) * 2;
-        assert!(start <= u128::from(u) && u128::from(u) < end, "{u:x} not in {i}");
+        assert!(
+            start <= u128::from(u) && u128::from(u) < end,
+            "{u:x} not in {i}"
+        );
         let s = ((u128::from(u) - start) << 64) / (end - start);
         assert_eq!(m.locate(u), (i, s as u64));
         assert_eq!(got.barycentric, basu_owen::sample_64(s as u64));
@@ -107,7 +110,10 @@ fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug>(
     for (i, &c) in counts.iter().enumerate() {
         let exact = u128::from(n) * u128::from(m.weight(i)); // share · 2^63
         let c = u128::from(c) << 63;
-        assert!(c + (1 << 63) > exact && c < exact + (1 << 63), "triangle {i}");
+        assert!(
+            c + (1 << 63) > exact && c < exact + (1 << 63),
+            "triangle {i}"
+        );
         if m.weight(i) == 0 {
             assert_eq!(c, 0);
         }
@@ -122,7 +128,12 @@ fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug>(
     let mut points = vec![m.sample(0); n as usize];
     let mut counts2 = vec![0; t];
     assert_eq!(
-        m.sample_exact(n, samples.first().copied().unwrap_or(0), &mut counts2, &mut points),
+        m.sample_exact(
+            n,
+            samples.first().copied().unwrap_or(0),
+            &mut counts2,
+            &mut points
+        ),
         Ok(n as usize)
     );
     assert_eq!(counts2, counts);
@@ -173,7 +184,12 @@ pub fn f32_mesh(
             let scale: f64 = indices
                 .iter()
                 .flatten()
-                .map(|&k| pos[k as usize].iter().map(|x| f64::from(*x).powi(2)).sum::<f64>())
+                .map(|&k| {
+                    pos[k as usize]
+                        .iter()
+                        .map(|x| f64::from(*x).powi(2))
+                        .sum::<f64>()
+                })
                 .sum();
             let total: f64 = (0..indices.len()).map(area).sum();
             assert!(total <= scale * 1e-7, "{total} {scale}");
@@ -196,7 +212,10 @@ pub fn f32_mesh(
     // exact differences (small integers make that decidable in f64).
     let zero = |i: usize| {
         let c = corners(i);
-        c.iter().flatten().all(|x| x.fract() == 0.0 && x.abs() < 1e6) && area(i) == 0.0
+        c.iter()
+            .flatten()
+            .all(|x| x.fract() == 0.0 && x.abs() < 1e6)
+            && area(i) == 0.0
     };
     check_prepared(&m, corners, in_box, zero, samples, n);
 }
