@@ -49,7 +49,7 @@ commands:
                        `ns_per_sample X` last; mappings: basu-owen, basu-owen-f32, uniform,
                        uniform-f32, low-distortion, low-distortion-f32, arvo,
                        spherical-basu-owen (both on the octant)
-  mesh --obj FILE --count N [--sets K] [--seed S] [--cp | --exact | --random]
+  mesh --obj FILE --count N [--sets K] [--seed S] [--owen4 | --exact | --random]
                        points on a whole OBJ mesh, `set index triangle b0 b1 b2 x y z`
                        (see `sample mesh --help`)
   help                 this text (also `--help` or `-h`, after any command)

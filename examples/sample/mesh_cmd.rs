@@ -1,4 +1,4 @@
-//! `mesh --obj FILE --count N [--sets K] [--seed S] [--cp | --exact | --random]`: points
+//! `mesh --obj FILE --count N [--sets K] [--seed S] [--owen4 | --exact | --random]`: points
 //! on a whole OBJ mesh, one per line as `set index triangle b0 b1 b2 x y z`.
 //!
 //! The OBJ file is read with `tobj` (triangulated, faces in file order); before that a
@@ -18,11 +18,15 @@ prints `set index triangle b0 b1 b2 x y z` per point: `triangle` is the 0-based 
 the triangle in file order (a polygon face is fanned into consecutive triangles), b0 b1
 b2 its barycentric weights (of the face's vertices in file order), x y z the point
 randomization of set k of K (parameters from Pcg32 with the seed and stream k):
-  (default) base-4 van der Corput points, Owen-scrambled (owen_base4) per set
-  --cp      base-4 van der Corput points, Cranley-Patterson rotated per set
+  (default) base-4 van der Corput points, Cranley-Patterson rotated per set
+  --owen4   base-4 van der Corput points, Owen-scrambled (owen_base4) per set
   --exact   exactly N·A_i/A points per triangle (largest remainder), stratified inside
-            each triangle, a rotation of the strata per set
+            each triangle, a rotation of the strata per set; deterministic counts, so
+            an integral estimate is biased when N is not well above the triangle count
   --random  independent area-weighted random points (the baseline of other tools)
+--throughput  instead of printing, time `Mesh::sample_slice` over the N samples of each
+              set (after reading the file and preparing the table) and print
+              `prepare_ms X` and `points_per_second Y`
 --sets defaults to 1, --seed to 0; N ≤ 2^32";
 
 /// A bad command line (exit status 2) or a bad file / failed run (exit status 1).
@@ -33,8 +37,8 @@ pub enum Error {
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Kind {
-    Owen,
     Cp,
+    Owen,
     Exact,
     Random,
 }
@@ -45,6 +49,7 @@ struct Options {
     sets: u32,
     seed: u64,
     kind: Kind,
+    throughput: bool,
 }
 
 fn value<'a>(flag: &str, rest: &mut &[&'a str]) -> Result<&'a str, Error> {
@@ -66,6 +71,7 @@ fn number<T: std::str::FromStr>(flag: &str, v: &str) -> Result<T, Error> {
 fn parse(args: &[&str]) -> Result<Options, Error> {
     let mut rest = args;
     let (mut obj, mut count, mut sets, mut seed, mut kind) = (None, None, 1, 0, None);
+    let mut throughput = false;
     while let Some((&flag, tail)) = rest.split_first() {
         rest = tail;
         let mut set_kind = |k: Kind| {
@@ -82,9 +88,10 @@ fn parse(args: &[&str]) -> Result<Options, Error> {
             "--count" => count = Some(number::<u64>(flag, value(flag, &mut rest)?)?),
             "--sets" => sets = number(flag, value(flag, &mut rest)?)?,
             "--seed" => seed = number(flag, value(flag, &mut rest)?)?,
-            "--cp" => set_kind(Kind::Cp)?,
+            "--owen4" => set_kind(Kind::Owen)?,
             "--exact" => set_kind(Kind::Exact)?,
             "--random" => set_kind(Kind::Random)?,
+            "--throughput" => throughput = true,
             other => return Err(Error::Usage(format!("unexpected argument '{other}'"))),
         }
     }
@@ -98,7 +105,8 @@ fn parse(args: &[&str]) -> Result<Options, Error> {
         count,
         sets,
         seed,
-        kind: kind.unwrap_or(Kind::Owen),
+        kind: kind.unwrap_or(Kind::Cp),
+        throughput,
     })
 }
 
@@ -189,8 +197,13 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
     let o = parse(args)?;
     let (positions, indices) = load(&o.obj).map_err(Error::Run)?;
     let mut table = vec![0u64; mesh::table_len(indices.len())];
+    let started = std::time::Instant::now();
     let m = Mesh::new(&positions, &indices, &mut table)
         .map_err(|e| Error::Run(format!("{}: {e}", o.obj)))?;
+    let prepare = started.elapsed();
+    if o.throughput {
+        return throughput(&m, &o, prepare);
+    }
     let mut out = BufWriter::new(std::io::stdout().lock());
     let mut line = String::new();
     let n = o.count;
@@ -204,8 +217,6 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
         counts = vec![0u64; indices.len()];
     }
     for set in 0..o.sets {
-        let mut rng = Pcg32::new(o.seed, u64::from(set));
-        let parameter = rng.next_u32();
         let mut emit = |i: u64, s: &MeshSample<[f32; 3]>| -> Result<(), Error> {
             let b = s.barycentric.to_f64();
             line.clear();
@@ -218,7 +229,8 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
                 .map_err(|e| Error::Run(format!("cannot write output: {e}")))
         };
         if o.kind == Kind::Exact {
-            let shift = (u64::from(parameter) << 32) | u64::from(rng.next_u32());
+            let mut rng = Pcg32::new(o.seed, u64::from(set));
+            let shift = (u64::from(rng.next_u32()) << 32) | u64::from(rng.next_u32());
             m.sample_exact(n, shift, &mut counts, &mut exact)
                 .map_err(|e| Error::Run(e.to_string()))?;
             for (i, s) in exact.iter().enumerate() {
@@ -226,18 +238,58 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
             }
             continue;
         }
-        for i in 0..n {
-            let high = match o.kind {
-                Kind::Random => rng.next_u32(),
-                // i < 2^32 (checked in `parse`); the index of a base-4 radical inverse.
-                Kind::Cp => cranley_patterson(van_der_corput_base4(i as u32), parameter),
-                _ => owen_base4(van_der_corput_base4(i as u32), parameter),
-            };
-            // The low 32 bits, beyond the 16 digits of the sequence: random.
-            let u = (u64::from(high) << 32) | u64::from(rng.next_u32());
-            emit(i, &m.sample(u))?;
+        for (i, u) in samples(&o, set).into_iter().enumerate() {
+            emit(i as u64, &m.sample(u))?;
         }
     }
     out.flush()
         .map_err(|e| Error::Run(format!("cannot write output: {e}")))
+}
+
+/// The samples of set `set` for the sequence kinds (not `--exact`).
+fn samples(o: &Options, set: u32) -> Vec<u64> {
+    let mut rng = Pcg32::new(o.seed, u64::from(set));
+    let parameter = rng.next_u32();
+    (0..o.count)
+        .map(|i| {
+            let high = match o.kind {
+                Kind::Random => rng.next_u32(),
+                Kind::Owen => owen_base4(van_der_corput_base4(i as u32), parameter),
+                _ => cranley_patterson(van_der_corput_base4(i as u32), parameter),
+            };
+            (u64::from(high) << 32) | u64::from(rng.next_u32())
+        })
+        .collect()
+}
+
+fn throughput(
+    m: &Mesh<'_, [f32; 3]>,
+    o: &Options,
+    prepare: std::time::Duration,
+) -> Result<(), Error> {
+    let mut out = vec![m.sample(0); o.count as usize];
+    let mut counts = vec![0u64; m.triangle_count()];
+    let mut elapsed = std::time::Duration::ZERO;
+    let mut checksum = 0usize;
+    for set in 0..o.sets.max(1) {
+        if o.kind == Kind::Exact {
+            let started = std::time::Instant::now();
+            m.sample_exact(o.count, u64::from(set), &mut counts, &mut out)
+                .map_err(|e| Error::Run(e.to_string()))?;
+            elapsed += started.elapsed();
+        } else {
+            let u = samples(o, set);
+            let started = std::time::Instant::now();
+            m.sample_slice(&u, &mut out)
+                .map_err(|e| Error::Run(e.to_string()))?;
+            elapsed += started.elapsed();
+        }
+        checksum = checksum.wrapping_add(out.iter().map(|s| s.triangle).sum::<usize>());
+    }
+    let total = o.count as f64 * f64::from(o.sets.max(1));
+    println!("triangles {}", m.triangle_count());
+    println!("checksum {checksum}");
+    println!("prepare_ms {:.3}", prepare.as_secs_f64() * 1e3);
+    println!("points_per_second {:.0}", total / elapsed.as_secs_f64());
+    Ok(())
 }

@@ -131,7 +131,7 @@ fn each_set_gives_every_triangle_its_share_within_one() {
     let path = path.to_str().unwrap();
     let areas: Vec<f64> = TRIANGLES.iter().map(|&t| area(t)).collect();
     let total: f64 = areas.iter().sum();
-    for extra in [&[][..], &["--cp"][..], &["--exact"][..]] {
+    for extra in [&[][..], &["--owen4"][..], &["--exact"][..]] {
         let mut args = vec![
             "--obj", path, "--count", "256", "--sets", "3", "--seed", "9",
         ];
@@ -148,7 +148,7 @@ fn each_set_gives_every_triangle_its_share_within_one() {
             for t in 0..6 {
                 let want = 256.0 * areas[t] / total;
                 // Owen keeps one point per cell, not an equal spacing: within two.
-                let slack = if extra.is_empty() { 2.0 } else { 1.0 };
+                let slack = if extra == ["--owen4"] { 2.0 } else { 1.0 };
                 assert!((f64::from(counts[t]) - want).abs() < slack, "{extra:?} {t}");
             }
             assert_eq!(counts[4], 0, "the degenerate face is never chosen");
@@ -243,7 +243,7 @@ fn every_bad_file_is_named_with_its_problem() {
         &["--obj", "x.obj"],
         &["--obj"],
         &["--bogus"],
-        &["--obj", "x", "--count", "4", "--cp", "--random"],
+        &["--obj", "x", "--count", "4", "--owen4", "--random"],
     ] {
         let out = run(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
