@@ -280,7 +280,8 @@ impl<'a, V: Vertex> Mesh<'a, V> {
         for (i, tri) in indices.iter().enumerate() {
             total += V::area(&corners(positions, tri, i)?);
         }
-        if !(total > 0.0) {
+        // `total` is a sum of finite non-negative areas: never NaN.
+        if total <= 0.0 || total.is_nan() {
             return Err(MeshError::ZeroArea);
         }
         // Pass 2: the same sums again, in the same order, to the cumulative weights.
@@ -343,7 +344,8 @@ impl<'a, V: Vertex> Mesh<'a, V> {
     #[must_use]
     pub fn digits(&self, triangle: usize) -> u32 {
         let q = self.weight(triangle);
-        if q == 0 { 0 } else { (q.ilog2() + 1) / 2 }
+        // ⌊log2(2q) / 2⌋ = ⌈log2(q) / 2⌉ for the integer log.
+        if q == 0 { 0 } else { q.ilog2().div_ceil(2) }
     }
 
     /// The fewest digits [`digits`](Self::digits) leaves on any triangle that can be

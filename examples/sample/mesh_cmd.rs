@@ -163,8 +163,11 @@ fn scan(text: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// Positions and triangles.
+type Loaded = (Vec<[f32; 3]>, Vec<[u32; 3]>);
+
 /// All triangles of the file, in file order, on one position array.
-fn load(path: &str) -> Result<(Vec<[f32; 3]>, Vec<[u32; 3]>), String> {
+fn load(path: &str) -> Result<Loaded, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: cannot read: {e}"))?;
     scan(&text).map_err(|e| format!("{path}: {e}"))?;
     let options = tobj::LoadOptions {

@@ -2,6 +2,8 @@
 //! each triangle's share of a set within one (against plain `f64` areas), one
 //! randomization per set, `--random`, `--exact`, and a message and exit status for every
 //! bad file.
+// Index loops over vertices and triangles mirror the formulas they check.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 

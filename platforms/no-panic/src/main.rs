@@ -391,7 +391,8 @@ fn mesh_calls<V: mesh::Vertex>(positions: &[V]) {
             keep(m.sample_slice(any(&[0u64; 8][..]), any(&mut out[..])));
             let mut counts = any([0u64; 3]);
             keep(m.apportion(any(0), any(&mut counts[..])));
-            if let Err(e) = m.sample_exact(any(0), any(0), any(&mut counts[..]), any(&mut out[..])) {
+            let exact = m.sample_exact(any(0), any(0), any(&mut counts[..]), any(&mut out[..]));
+            if let Err(e) = exact {
                 display(e);
             }
         }
