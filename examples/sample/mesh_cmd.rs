@@ -13,7 +13,7 @@ use trisample::generators::scramble::{cranley_patterson, owen_base4};
 use trisample::mesh::{self, Mesh, MeshSample};
 
 pub const USAGE: &str =
-    "usage: sample mesh --obj FILE --count N [--sets K] [--seed S] [--cp | --exact | --random]
+    "usage: sample mesh --obj FILE --count N [--sets K] [--seed S] [--owen4 | --exact | --random] [--throughput]
 prints `set index triangle b0 b1 b2 x y z` per point: `triangle` is the 0-based index of
 the triangle in file order (a polygon face is fanned into consecutive triangles), b0 b1
 b2 its barycentric weights (of the face's vertices in file order), x y z the point
@@ -77,7 +77,7 @@ fn parse(args: &[&str]) -> Result<Options, Error> {
         let mut set_kind = |k: Kind| {
             if kind.replace(k).is_some() {
                 Err(Error::Usage(format!(
-                    "{flag}: only one of --cp, --exact, --random"
+                    "{flag}: only one of --owen4, --exact, --random"
                 )))
             } else {
                 Ok(())
