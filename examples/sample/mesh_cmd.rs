@@ -21,8 +21,8 @@ randomization of set k of K (parameters from Pcg32 with the seed and stream k):
   (default) base-4 van der Corput points, Cranley-Patterson rotated per set
   --owen4   base-4 van der Corput points, Owen-scrambled (owen_base4) per set
   --exact   exactly N·A_i/A points per triangle (largest remainder), stratified inside
-            each triangle, a rotation of the strata per set; deterministic counts, so
-            an integral estimate is biased when N is not well above the triangle count
+            each triangle, a rotation of the strata per set; the counts are
+            deterministic, so an integral estimate from them is biased
   --random  independent area-weighted random points (the baseline of other tools)
 --throughput  instead of printing, time `Mesh::sample_slice` over the N samples of each
               set (after reading the file and preparing the table) and print
