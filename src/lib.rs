@@ -8,6 +8,7 @@ mod batch;
 pub mod bits;
 mod error;
 pub mod generators;
+pub mod mesh;
 mod sample_format;
 pub mod spherical;
 pub mod triangle;
@@ -19,6 +20,7 @@ pub use fixed;
 /// The `heapless` the generators' `heapless::Vec` helpers use (version 0.9), so that a
 /// crate on another `heapless` can name the same types.
 pub use heapless;
+pub use mesh::{Mesh, MeshError, MeshSample};
 pub use sample_format::{sample_from_f32, sample_from_f64, sample_to_f32};
 pub use triangle::mapping::Mapping;
 pub use triangle::world::{FixedTriangle, Triangle, TriangleError};

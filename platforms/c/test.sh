@@ -5,6 +5,7 @@
 # thumbv7em-none-eabihf library on mps2-an386 (Cortex-M4F, hard float), and against the
 # thumbv6m-none-eabi library on mps2-an385 (Cortex-M3 running v6-M code, soft float):
 #   test/golden.c    the golden vectors, compared byte for byte with tests/golden/vectors.txt
+#                    (every family but mesh::, which the C API does not bind yet)
 #   test/api.c       the contracts (NULL, alignment, length, overlap, codes) and each family
 #   docs/c.md        its example, compared with the output printed below it there
 #   test/minimal.c   the three fixed Basu–Owen functions only (for the size report)
@@ -15,11 +16,13 @@ set -euo pipefail
 cd "$(dirname "$0")"
 start=$SECONDS
 root=../..
-golden=$root/tests/golden/vectors.txt
 docs=$root/docs/c.md
 out=target/c-test
 rm -rf "$out"
 mkdir -p "$out"
+# The golden vectors of every family the C API binds: all but `mesh::` (not bound yet).
+golden=$out/golden-c.txt
+grep -v '^mesh::' "$root/tests/golden/vectors.txt" >"$golden"
 passed=0
 failed=0
 
