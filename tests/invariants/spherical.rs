@@ -215,7 +215,8 @@ pub fn triangle(v: [[u32; 3]; 3], u: [u32; 2], s: u32, w: [u32; 3]) {
             assert_eq!(t.pdf(x), (1.0 / omega).min(f32::MAX));
         }
     }
-    grid_scan(&t, 8);
+    // Under Miri (interpreted f64 libm) a 2 × 2 grid: the same checks, 10x cheaper.
+    grid_scan(&t, if cfg!(miri) { 2 } else { 8 });
     let w = w.map(f32::from_bits);
     assert_inverse(t.invert(w));
     let _ = t.invert_basu_owen(w);
