@@ -152,24 +152,7 @@ fn heitz_plain(u0: u32, u1: u32) -> [u32; 3] {
     [b0 as u32, b1 as u32, ((1u64 << 32) - b0 - b1) as u32]
 }
 
-type D3 = [f64; 3];
-
-fn dot(a: D3, b: D3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: D3, b: D3) -> D3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn unit(v: D3) -> D3 {
-    let l = dot(v, v).sqrt();
-    v.map(|x| x / l)
-}
+use invariants::spherical::{D3, cross, dot, unit};
 
 /// The record's triangle: its unit vertices (the library's `f32` ones, renormalized in
 /// `f64`) and the library's triangle (for its documented fallbacks and bound).

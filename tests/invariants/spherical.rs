@@ -5,17 +5,18 @@ use trisample::spherical::{
     ANTIPODAL_MAX_CHORD, SphericalTriangle, SphericalTriangleError, solid_angle,
 };
 
-type D3 = [f64; 3];
+/// An `f64` 3-vector (the helpers below are shared with `tests/golden.rs`).
+pub type D3 = [f64; 3];
 
 fn d(v: [f32; 3]) -> D3 {
     v.map(f64::from)
 }
 
-fn dot(a: D3, b: D3) -> f64 {
+pub fn dot(a: D3, b: D3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-fn cross(a: D3, b: D3) -> D3 {
+pub fn cross(a: D3, b: D3) -> D3 {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -23,7 +24,7 @@ fn cross(a: D3, b: D3) -> D3 {
     ]
 }
 
-fn unit(v: D3) -> D3 {
+pub fn unit(v: D3) -> D3 {
     let l = dot(v, v).sqrt();
     v.map(|x| x / l)
 }
