@@ -46,7 +46,8 @@ commands:
                        time the slice form over N generated inputs (default 2^20), print
                        `ns_per_sample X` last; mappings: basu-owen, basu-owen-f32, uniform,
                        uniform-f32, low-distortion, low-distortion-f32, arvo,
-                       spherical-basu-owen (both on the octant)
+                       spherical-basu-owen (both on the octant); baselines (not
+                       library code): plain-std-sqrt-u32, plain-std-sqrt-f32
   help                 this text (also `--help` or `-h`, after any command)
 errors: a bad input line exits with status 1, a bad command line with status 2";
 

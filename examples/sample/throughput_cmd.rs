@@ -18,6 +18,8 @@ use trisample::{basu_owen, low_distortion, sample_to_f32, uniform};
 /// `sample_slice` and `sample_basu_owen_slice`).
 /// `uniform-f32` and `low-distortion-f32` have no slice form in the library: they run
 /// the scalar `sample_f32` in a plain loop over the slice (what the slice adapter does).
+/// `plain-std-sqrt-u32` and `plain-std-sqrt-f32` are BASELINES, not library code: the
+/// traditional map as a user with std writes it ([`plain_std_sqrt_u32`]), for comparison.
 pub const MAPPINGS: &[&str] = &[
     "basu-owen",
     "basu-owen-f32",
@@ -27,6 +29,8 @@ pub const MAPPINGS: &[&str] = &[
     "low-distortion-f32",
     "arvo",
     "spherical-basu-owen",
+    "plain-std-sqrt-u32",
+    "plain-std-sqrt-f32",
 ];
 const DEFAULT_COUNT: usize = 1 << 20;
 /// What `throughput --help` prints.
@@ -34,7 +38,9 @@ pub const USAGE: &str = "usage: sample throughput <mapping> [--count N]
   time the library's slice form of <mapping> over N generated inputs (default 2^20, at
   most 2^26), best of 7 runs; prints `mapping`, `count`, `best_of`, then `ns_per_sample X`
 mappings: basu-owen, basu-owen-f32, uniform, uniform-f32, low-distortion,
-  low-distortion-f32, arvo, spherical-basu-owen (the last two on the octant)";
+  low-distortion-f32, arvo, spherical-basu-owen (these two on the octant),
+  plain-std-sqrt-u32, plain-std-sqrt-f32 (baselines: the traditional map written with
+  std's f32::sqrt, from u32 or f32 pairs, not library code)";
 /// Enough for a stable figure, small enough to stay well inside the machine's memory.
 const MAX_COUNT: usize = 1 << 26;
 const REPEATS: usize = 7;
@@ -112,7 +118,16 @@ pub fn run(args: &[&str]) -> Result<(), LineError> {
                 status = status.and(slice_fn(black_box(&pairs), black_box(&mut out)));
             })
         }
-        "uniform-f32" | "low-distortion-f32" => {
+        "plain-std-sqrt-u32" => {
+            let pairs: Vec<[u32; 2]> = samples.chunks_exact(2).map(|p| [p[0], p[1]]).collect();
+            let mut out = vec![[0.0f32; 3]; pairs.len()];
+            time(&mut || {
+                for (o, &p) in black_box(&mut out).iter_mut().zip(black_box(&pairs)) {
+                    *o = plain_std_sqrt_u32(p);
+                }
+            })
+        }
+        "uniform-f32" | "low-distortion-f32" | "plain-std-sqrt-f32" => {
             let pairs: Vec<[f32; 2]> = samples
                 .chunks_exact(2)
                 .map(|p| [sample_to_f32(p[0]), sample_to_f32(p[1])])
@@ -121,6 +136,8 @@ pub fn run(args: &[&str]) -> Result<(), LineError> {
             // Each arm names its function directly, so the loop inlines it.
             if *mapping == "uniform-f32" {
                 time(&mut || f32_loop(&pairs, &mut out, uniform::sample_f32))
+            } else if *mapping == "plain-std-sqrt-f32" {
+                time(&mut || f32_loop(&pairs, &mut out, plain_std_sqrt_f32))
             } else {
                 time(&mut || f32_loop(&pairs, &mut out, low_distortion::sample_f32))
             }
@@ -165,6 +182,26 @@ fn f32_loop(pairs: &[[f32; 2]], out: &mut [[f32; 3]], map: impl Fn([f32; 2]) -> 
     for (o, &p) in black_box(out).iter_mut().zip(black_box(pairs)) {
         *o = map(p);
     }
+}
+
+/// BASELINE, not library code: the traditional square-root map as a user with std
+/// writes it from two raw `u32` samples (`(u >> 8) as f32 * 2^-24`, std's `f32::sqrt`).
+/// The same function as `lab/benches/common/ports.rs`.
+#[inline(always)]
+fn plain_std_sqrt_u32(u: [u32; 2]) -> [f32; 3] {
+    let u0 = (u[0] >> 8) as f32 * (1.0 / 16_777_216.0);
+    let u1 = (u[1] >> 8) as f32 * (1.0 / 16_777_216.0);
+    let su = u0.sqrt();
+    let b1 = u1 * su;
+    [1.0 - su, b1, su - b1]
+}
+
+/// BASELINE, not library code: the same map from `f32` samples in `[0, 1)`.
+#[inline(always)]
+fn plain_std_sqrt_f32(u: [f32; 2]) -> [f32; 3] {
+    let su = u[0].sqrt();
+    let b1 = u[1] * su;
+    [1.0 - su, b1, su - b1]
 }
 
 fn unknown(mapping: &str) -> LineError {

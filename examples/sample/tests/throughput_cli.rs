@@ -20,6 +20,8 @@ fn every_mapping_ends_with_a_positive_ns_per_sample() {
         "low-distortion-f32",
         "arvo",
         "spherical-basu-owen",
+        "plain-std-sqrt-u32",
+        "plain-std-sqrt-f32",
     ] {
         let out = run(&["throughput", mapping, "--count", "1000"]);
         assert!(out.status.success(), "{mapping}: {out:?}");

@@ -161,6 +161,10 @@ cases! {
         |i, o| scalar(&i.f32s, &mut o.f32x3, ports::seed_loop_f32);
     willmott_loop_f32, "PORT: Willmott's branchless f32 loop", N,
         |i, o| scalar(&i.f32s, &mut o.f32x3, ports::willmott_loop_f32);
+    plain_std_sqrt_u32_loop, "BASELINE: plain std traditional map from u32 pairs, slice loop", N,
+        |i, o| slice_loop(&i.u32_pairs, &mut o.f32x3, ports::plain_std_sqrt_u32);
+    plain_std_sqrt_f32_loop, "BASELINE: plain std traditional map from f32 pairs, slice loop", N,
+        |i, o| slice_loop(&i.f32_pairs, &mut o.f32x3, ports::plain_std_sqrt_f32);
     basu_owen_sample, "basu_owen::sample (scalar)", N,
         |i, o| scalar(&i.u32s, &mut o.bary, basu_owen::sample);
     basu_owen_sample_slice, "basu_owen::sample_slice", N,
@@ -187,7 +191,7 @@ cases! {
         |i, o| uniform::sample_slice(&i.u32_pairs, &mut o.bary).unwrap();
     uniform_sample_f32, "uniform::sample_f32, traditional sqrt (scalar)", N,
         |i, o| scalar(&i.f32_pairs, &mut o.f32x3, uniform::sample_f32);
-    uniform_sample_f32_loop, "uniform::sample_f32 over a slice (plain loop; no slice fn)", N,
+    uniform_sample_f32_loop, "crate's own uniform::sample_f32 (libm sqrtf) over a slice (plain loop; no slice fn)", N,
         |i, o| slice_loop(&i.f32_pairs, &mut o.f32x3, uniform::sample_f32);
     low_distortion_sample, "low_distortion::sample, fixed point (scalar)", N,
         |i, o| scalar(&i.u32_pairs, &mut o.bary, low_distortion::sample);
@@ -270,6 +274,7 @@ pub fn check_point_sets() -> Vec<String> {
 /// seed's loop within `f32` rounding of the exact centroid, Willmott's within its
 /// published offset.
 pub fn check_ports(inputs: &Inputs) {
+    check_baselines(inputs);
     for &u in &inputs.f32s {
         let exact = basu_owen::sample_f32(u);
         let seed = ports::seed_loop_f32(u);
@@ -284,8 +289,20 @@ pub fn check_ports(inputs: &Inputs) {
     }
 }
 
-/// A speed bar of issue 8: `ours` at least `at_least` times as fast (per item) as
-/// `theirs`, both measured in the same run.
+/// The BASELINEs compute the crate's traditional map: equal to `uniform::sample_f32`
+/// (libm's `sqrtf` and std's `sqrt` are both correctly rounded; the inputs are already in
+/// `[0, 1)`, so the crate's clamps change nothing).
+fn check_baselines(inputs: &Inputs) {
+    for (&u, &f) in inputs.u32_pairs.iter().zip(&inputs.f32_pairs) {
+        let ours = uniform::sample_f32(f);
+        assert_eq!(ports::plain_std_sqrt_u32(u), ours, "u32 baseline at {u:?}");
+        assert_eq!(ports::plain_std_sqrt_f32(f), ours, "f32 baseline at {f:?}");
+    }
+}
+
+/// A speed bar (issues 8 and 14): `ours` at least `at_least` times as fast (per item) as
+/// `theirs`, both measured in the same run (`at_least < 1` allows `ours` to be slower:
+/// 1/1.5 is "within 1.5x the time").
 pub struct Bar {
     pub ours: &'static str,
     pub theirs: &'static str,
@@ -302,6 +319,34 @@ pub const BARS: &[Bar] = &[
     Bar {
         ours: "basu_owen_sample_slice",
         theirs: "uniform_sample_f32_loop",
+        at_least: 1.0,
+    },
+    // Issue 14, goal 1: within 1.5x the time of the plain std map from u32, >= 70x the seed.
+    Bar {
+        ours: "basu_owen_sample_slice",
+        theirs: "plain_std_sqrt_u32_loop",
+        at_least: 1.0 / 1.5,
+    },
+    Bar {
+        ours: "basu_owen_sample_slice",
+        theirs: "seed_loop_f32",
+        at_least: 70.0,
+    },
+    // Issue 14, goal 2: the f32 facade within 1.3x the fixed slice; the crate's own f32
+    // maps no slower than the plain std loop.
+    Bar {
+        ours: "basu_owen_sample_f32_slice",
+        theirs: "basu_owen_sample_slice",
+        at_least: 1.0 / 1.3,
+    },
+    Bar {
+        ours: "uniform_sample_f32_loop",
+        theirs: "plain_std_sqrt_f32_loop",
+        at_least: 1.0,
+    },
+    Bar {
+        ours: "low_distortion_sample_f32_loop",
+        theirs: "plain_std_sqrt_f32_loop",
         at_least: 1.0,
     },
     Bar {

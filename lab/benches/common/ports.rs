@@ -4,6 +4,9 @@
 //! Each is a line-by-line Rust transcription of the C++ it names, kept as close to the
 //! original as the languages allow, so that the benchmark measures the published
 //! algorithm and not an improved one.
+//!
+//! The BASELINEs at the end are not ports: they are the few lines a user with std writes
+//! instead of calling this crate (the traditional square-root map with `f32::sqrt`).
 
 /// PORT of the seed document's `LowDiscrepancySampleTriangle` (Pharr, "Adventures in
 /// Sampling Points on Triangles (Part 1)", 2019): the 16-step loop over base-4 digits
@@ -56,4 +59,29 @@ pub fn willmott_loop_f32(u: f32) -> [f32; 3] {
     }
     let (b0, b1) = (cx + w / 3.0, cy + w / 3.0);
     [b0, b1, 1.0 - b0 - b1]
+}
+
+/// BASELINE (not a port, not library code): the traditional square-root map as a
+/// renderer author writes it with std, from two raw `u32` samples: each to `f32` in
+/// `[0, 1)` by `(u >> 8) as f32 * 2^-24`, then pbrt's `su = √u0`,
+/// `[1 - su, u1·su, su - u1·su]` with std's `f32::sqrt` (an intrinsic: `sqrtss`/`sqrtps`,
+/// vectorizable). No clamping (the conversion already gives `[0, 1)`).
+#[inline(always)]
+pub fn plain_std_sqrt_u32(u: [u32; 2]) -> [f32; 3] {
+    let u0 = (u[0] >> 8) as f32 * (1.0 / 16_777_216.0);
+    let u1 = (u[1] >> 8) as f32 * (1.0 / 16_777_216.0);
+    let su = u0.sqrt();
+    let b1 = u1 * su;
+    [1.0 - su, b1, su - b1]
+}
+
+/// BASELINE (not a port, not library code): the same traditional map from two `f32`
+/// samples already in `[0, 1)`, with std's `f32::sqrt` and no clamping (what the
+/// crate's own `uniform::sample_f32` computes, minus its clamps and with std's sqrt
+/// instead of `libm::sqrtf`).
+#[inline(always)]
+pub fn plain_std_sqrt_f32(u: [f32; 2]) -> [f32; 3] {
+    let su = u[0].sqrt();
+    let b1 = u[1] * su;
+    [1.0 - su, b1, su - b1]
 }
