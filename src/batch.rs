@@ -2,7 +2,9 @@
 //!
 //! Keeping a single loop here means a batch form cannot drift from its scalar form, and
 //! the plain `zip` loop over an inlined, branch-free scalar body is what the compiler
-//! auto-vectorizes.
+//! auto-vectorizes. (One exception: `basu_owen::sample_slice` has its own blocked
+//! loop, faster by computing in 16-bit lanes; it is tested equal to the scalar map on
+//! every `u32`.)
 
 /// The input and output slices of a batch call had different lengths.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

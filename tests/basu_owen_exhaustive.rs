@@ -1,4 +1,5 @@
-//! Properties checked on every one of the 2^32 inputs (and 10^8 of the 64-bit ones).
+//! Properties checked on every one of the 2^32 inputs (and 10^8 of the 64-bit ones),
+//! and the slice form against the scalar form on every input.
 //!
 //! The work is split over all available cores; with the test profile's opt-level 3 it
 //! takes seconds. Under Miri a strided subset is checked instead.
@@ -66,6 +67,39 @@ fn a_hundred_million_u64_round_trip_sum_to_one_and_stay_strictly_inside() {
                     assert_eq!(u128::from(b0) + u128::from(b1) + u128::from(b2), 1 << 64);
                     assert_eq!(basu_owen::invert_64(b), input, "u = {input:#x}");
                     u = u.wrapping_add(threads.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+                }
+            });
+        }
+    });
+}
+
+#[test]
+fn the_slice_form_equals_the_scalar_map_on_all_u32() {
+    // sample_slice computes in blocks with 16-bit lanes (forward.rs): the same bits as
+    // sample, on every input. Batches of 4,099 (not a multiple of the block) so that
+    // short last blocks are covered at every offset.
+    const BATCH: u64 = 4_099;
+    let threads = thread::available_parallelism().map_or(2, |n| n.get()) as u64;
+    let total = 1u64 << 32;
+    let step = if cfg!(miri) { total / 8 } else { BATCH };
+    let chunk = total.div_ceil(threads);
+    thread::scope(|s| {
+        for t in 0..threads {
+            s.spawn(move || {
+                let mut inputs = Vec::with_capacity(BATCH as usize);
+                let mut out = vec![basu_owen::sample(0); BATCH as usize];
+                let mut start = t * chunk;
+                let end = ((t + 1) * chunk).min(total);
+                while start < end {
+                    let n = BATCH.min(end - start);
+                    inputs.clear();
+                    inputs.extend((start..start + n).map(|u| u as u32));
+                    let out = &mut out[..n as usize];
+                    basu_owen::sample_slice(&inputs, out).unwrap();
+                    for (&u, b) in inputs.iter().zip(out.iter()) {
+                        assert_eq!(*b, basu_owen::sample(u), "u = {u:#x}");
+                    }
+                    start += step;
                 }
             });
         }

@@ -169,6 +169,8 @@ cases! {
         |i, o| scalar(&i.u32s, &mut o.bary, basu_owen::sample);
     basu_owen_sample_slice, "basu_owen::sample_slice", N,
         |i, o| basu_owen::sample_slice(&i.u32s, &mut o.bary).unwrap();
+    basu_owen_sample_loop, "basu_owen::sample over a slice (plain loop: sample_slice before issue 14)", N,
+        |i, o| slice_loop(&i.u32s, &mut o.bary, basu_owen::sample);
     basu_owen_sample_f32, "basu_owen::sample_f32 (scalar)", N,
         |i, o| scalar(&i.f32s, &mut o.f32x3, basu_owen::sample_f32);
     basu_owen_sample_f32_slice, "basu_owen::sample_f32_slice", N,

@@ -115,3 +115,73 @@ forward_map!(
     xor_scan_down_u64,
     0x5555_5555_u64
 );
+
+/// Samples per block of [`sample_blocked`]: its three passes keep their `u16` lanes in
+/// stack arrays of this length (3 · 128 bytes), small enough to stay in L1.
+const BLOCK: usize = 64;
+
+/// [`sample`] over a slice, computed in 16-bit lanes after the unzip (`out.len()` must
+/// equal `samples.len()`; [`super::sample_slice`] checks it). Bit-identical to
+/// `sample` on every input (tested on all 2^32 inputs, `tests/basu_owen_exhaustive.rs`).
+///
+/// # Derivation (the 16-bit form of [`sample`])
+///
+/// After the unzip `v = H·2^16 + L` with `H`, `L` the 16-bit masks `h_j`, `l_j`. In
+/// `sample`, `h = H·2^16`, `l = L·2^16` and `h & l` has no bits below 16, so
+/// `scan = S·2^16 + (p ? 0xFFFF : 0)`, with `S` the 16-bit suffix parity of `H & L` and
+/// `p` its bit 0 (the parity of all zero digits). Splitting every word into halves:
+///
+/// - `b0 = h + THIRD - (((h << 1) | TWO_THIRDS) & scan)`: the low half is
+///   `0x5555 - (p ? 0xAAAA : 0)`, i.e. `0x5555` or, with a borrow of one from the high
+///   half, `0xAAAB`; the high half is `H - ((H << 1) & S) - p` (mod 2^16).
+/// - `b1`: the same with `L`.
+/// - `b2 = -(b0 + b1)`: the low halves add to `0xAAAA` (`p = 0`) or `2^16 + 0x5556`
+///   (`p = 1`), so `b2`'s low half is `0x5556` or `0xAAAA` and its high half
+///   `-(hi0 + hi1) - 1 - p = !(hi0 + hi1) - p`.
+///
+/// With `m = -p` (`0` or `0xFFFF`) the low halves are `0x5555 ^ (m & 0xFFFE)` and
+/// `0x5556 ^ (m & 0xFFFC)`. The scan and the combination need only 16-bit lanes, twice
+/// as many per vector register as `sample`'s 32-bit words; the unzip (32-bit input) and
+/// the interleaved `Barycentric` stores stay 32-bit. Three passes over a block, each a
+/// plain loop over arrays of one lane width, let the compiler vectorize each at its own
+/// width (one fused loop would run at the 32-bit width throughout).
+pub(super) fn sample_blocked(samples: &[u32], out: &mut [Barycentric]) {
+    // Reused by every block (zeroed once); past the end of a short last block pass 2
+    // works on stale lanes whose results are never read.
+    let mut hi = [0u16; BLOCK];
+    let mut lo = [0u16; BLOCK];
+    let mut m = [0u16; BLOCK];
+    for (block, out) in samples.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
+        // Pass 1 (32-bit lanes): the unzip, split into halves.
+        for ((h, l), &u) in hi.iter_mut().zip(lo.iter_mut()).zip(block) {
+            let v = unzip_u32(!u);
+            *h = (v >> 16) as u16;
+            *l = v as u16;
+        }
+        // Pass 2 (16-bit lanes): the scan and the high halves of b0 and b1, in place;
+        // `m` is -p.
+        for ((h, l), m) in hi.iter_mut().zip(lo.iter_mut()).zip(m.iter_mut()) {
+            let (hh, ll) = (*h, *l);
+            let mut s = hh & ll;
+            s ^= s >> 1;
+            s ^= s >> 2;
+            s ^= s >> 4;
+            s ^= s >> 8;
+            let mm = (s & 1).wrapping_neg();
+            *h = hh.wrapping_sub((hh << 1) & s).wrapping_add(mm);
+            *l = ll.wrapping_sub((ll << 1) & s).wrapping_add(mm);
+            *m = mm;
+        }
+        // Pass 3 (32-bit lanes): b2's high half, the low halves, the stores.
+        for (((o, &a), &b), &mm) in out.iter_mut().zip(&hi).zip(&lo).zip(&m) {
+            let low01 = u32::from(0x5555 ^ (mm & 0xFFFE));
+            let low2 = u32::from(0x5556 ^ (mm & 0xFFFC));
+            let c = (!a.wrapping_add(b)).wrapping_add(mm);
+            *o = Barycentric::from_bits_unchecked_sum(
+                (u32::from(a) << 16) | low01,
+                (u32::from(b) << 16) | low01,
+                (u32::from(c) << 16) | low2,
+            );
+        }
+    }
+}

@@ -64,10 +64,22 @@ pub const fn pdf(_b: Barycentric) -> f32 {
 
 /// [`sample`] over a slice: `out[i] = sample(samples[i])`.
 ///
+/// Bit-identical to `sample` element by element, but computed in blocks with the scan
+/// in 16-bit lanes (twice the lanes per vector register; the derivation is in the
+/// `forward` source file), which is faster than the element-wise loop where the
+/// compiler vectorizes (checked equal to `sample` on every `u32`).
+///
 /// # Errors
 /// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
 pub fn sample_slice(samples: &[u32], out: &mut [Barycentric]) -> Result<(), LengthMismatch> {
-    map_slice(samples, out, sample)
+    if samples.len() != out.len() {
+        return Err(LengthMismatch {
+            input: samples.len(),
+            output: out.len(),
+        });
+    }
+    forward::sample_blocked(samples, out);
+    Ok(())
 }
 
 /// [`sample_f32`] over a slice: `out[i] = sample_f32(samples[i])`.
