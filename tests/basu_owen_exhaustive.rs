@@ -105,3 +105,44 @@ fn the_slice_form_equals_the_scalar_map_on_all_u32() {
         }
     });
 }
+
+#[test]
+fn the_f32_slice_form_equals_the_scalar_map_on_every_f32_below_one() {
+    // sample_f32_slice uses the blocked form and a division-free conversion (float.rs):
+    // the same bits as sample_f32 on every f32 in [0, 1) (bit patterns 0 ..
+    // 0x3f80_0000) and on the special values.
+    const BATCH: u32 = 4_099;
+    let end = 1.0f32.to_bits();
+    let threads = thread::available_parallelism().map_or(2, |n| n.get()) as u32;
+    let step = if cfg!(miri) { end / 8 } else { BATCH };
+    let chunk = end.div_ceil(threads);
+    thread::scope(|s| {
+        for t in 0..threads {
+            s.spawn(move || {
+                let mut inputs = Vec::with_capacity(BATCH as usize);
+                let mut out = vec![[0.0f32; 3]; BATCH as usize + 8];
+                let mut start = t * chunk;
+                let stop = ((t + 1) * chunk).min(end);
+                while start < stop {
+                    let n = BATCH.min(stop - start);
+                    inputs.clear();
+                    inputs.extend((start..start + n).map(f32::from_bits));
+                    if t == 0 && start == 0 {
+                        inputs.extend([f32::NAN, -0.0, -1.0, 1.0, 2.0, f32::INFINITY]);
+                        inputs.push(f32::NEG_INFINITY);
+                    }
+                    let out = &mut out[..inputs.len()];
+                    basu_owen::sample_f32_slice(&inputs, out).unwrap();
+                    for (&u, b) in inputs.iter().zip(out.iter()) {
+                        assert_eq!(
+                            b.map(f32::to_bits),
+                            basu_owen::sample_f32(u).map(f32::to_bits),
+                            "u = {u:e}"
+                        );
+                    }
+                    start += step;
+                }
+            });
+        }
+    });
+}

@@ -75,6 +75,76 @@ fn centroid_coordinate_to_f32(raw: u32) -> f32 {
     n as f32 / 3.0 * (1.0 / 65536.0)
 }
 
+/// [`super::sample_f32_slice`]: [`sample_f32`] element by element, computed in the
+/// blocked 16-bit form of the forward map (`forward.rs`) with a cheaper exact
+/// conversion. `out.len()` must equal `samples.len()`.
+pub(super) fn sample_f32_blocked(samples: &[f32], out: &mut [[f32; 3]]) {
+    super::forward::blocked(samples, sample_from_f32_lanes, out, |a, b, m| {
+        let c = super::forward::high_b2(a, b, m);
+        [a, b, c].map(|hi| centroid_from_high_half(hi, m))
+    });
+}
+
+/// [`sample_from_f32`] in operations that vectorize (Rust's saturating `as` from `f32`
+/// is done lane by lane on SSE2): the same result for every `f32`.
+///
+/// Invariant: `x = max(u·2^32, 0)` is exact (a power-of-two scaling) and sends NaN and
+/// negatives to 0. Below `2^32`, `x = h·2^16 + l` with `h = ⌊x/2^16⌋` and `l = x - h·2^16`
+/// (exact: `l` is made of bits of `x`), both in `[0, 2^16)`; each is floored by
+/// [`floor_small`] and read as an integer from the bits of `v + 2^23`. From `2^32` up the
+/// result saturates to `u32::MAX`. Checked against `sample_from_f32` by the tests.
+#[inline(always)]
+fn sample_from_f32_lanes(u: f32) -> u32 {
+    const TWO_32: f32 = 4_294_967_296.0;
+    let x = (u * TWO_32).max(0.0);
+    let h = floor_small(x * (1.0 / 65_536.0));
+    let l = floor_small(x - h * 65_536.0);
+    let t = (integer_bits(h) << 16) | integer_bits(l);
+    t | u32::from(x >= TWO_32).wrapping_neg()
+}
+
+/// `2^23`: adding it to a float in `[0, 2^23)` rounds it to an integer in the low
+/// mantissa bits.
+const TWO_23: f32 = 8_388_608.0;
+
+/// `⌊v⌋` for `v` in `[0, 2^16]`: `v + 2^23 - 2^23` is `v` rounded to the nearest integer
+/// (exact operations: the sum has unit 1), one too big when it exceeds `v`. (Values of
+/// `v` above `2^16` only occur for `x ≥ 2^32`, whose result is replaced.)
+#[inline(always)]
+fn floor_small(v: f32) -> f32 {
+    let r = (v + TWO_23) - TWO_23;
+    r - if r > v { 1.0 } else { 0.0 }
+}
+
+/// The integer value of an integral `v` in `[0, 2^23)`: the low mantissa bits of
+/// `v + 2^23` (exact).
+#[inline(always)]
+fn integer_bits(v: f32) -> u32 {
+    (v + TWO_23).to_bits() & 0x7F_FFFF
+}
+
+/// `-5/12` and `-1/12` rounded to `f32`: `r/3 - 3/4` for `r = 1, 2`.
+const THIRD_LESS_THREE_QUARTERS: [f32; 2] = [-5.0 / 12.0, -1.0 / 12.0];
+
+/// The correctly rounded `f32` of a level-16 centroid coordinate from the high half `hi`
+/// of its 0.32 value and `m = -p`: the same value as [`centroid_coordinate_to_f32`],
+/// without a division.
+///
+/// Invariant: the low half of every coordinate is `0x5555`/`0x5556` when `p = 0` and
+/// `0xAAAB`/`0xAAAA` when `p = 1` (`forward.rs`), so the coordinate is exactly
+/// `(3·hi + r) / (3·2^16)` with `r = 1 + p`, i.e. `(hi + r/3)·2^-16`. `hi + 3/4` is
+/// exact in `f32` (18 bits) and adding `fl(r/3 - 3/4)` rounds once to the correctly
+/// rounded `hi + r/3`: checked for every `hi < 2^16` and both `r` by the test
+/// `high_half_conversion_is_the_correctly_rounded_division` (a plain `hi + fl(r/3)`
+/// fails at `hi = 1`, `r = 2`, a tie). The scaling by `2^-16` is exact.
+#[inline(always)]
+fn centroid_from_high_half(hi: u16, m: u16) -> f32 {
+    let [c1, c2] = THIRD_LESS_THREE_QUARTERS.map(f32::to_bits);
+    // c1 or c2 without a branch: m is 0 or 0xFFFF, widened to 0 or all 32 ones.
+    let c = f32::from_bits(c1 ^ ((c1 ^ c2) & (u32::from(m) * 0x1_0001)));
+    ((f32::from(hi) + 0.75) + c) * (1.0 / 65536.0)
+}
+
 /// [`centroid_coordinate_to_f32`] at level 32: the coordinate is `n / (3·2^32)` with
 /// `n < 3·2^32 < 2^34` (exact in `f64`), recovered from the 0.64 value by rounding
 /// `3·raw / 2^32`.
@@ -98,6 +168,41 @@ mod tests {
             assert_eq!(centroid_coordinate_to_f32(raw), expected, "n = {n}");
             assert_eq!(centroid_coordinate_to_f32(raw.wrapping_add(1)), expected);
             assert_eq!(centroid_coordinate_to_f32(raw.wrapping_sub(1)), expected);
+        }
+    }
+
+    #[test]
+    fn lane_conversion_equals_sample_from_f32() {
+        let stride = if cfg!(miri) { 1 << 24 } else { 61 };
+        let specials = [
+            0,
+            1,
+            0x3f7f_ffff,
+            0x3f80_0000,
+            0x4f00_0000,
+            0x4f80_0000,
+            0x7f80_0000,
+        ];
+        for bits in (0..=u32::MAX).step_by(stride).chain(specials) {
+            for u in [f32::from_bits(bits), -f32::from_bits(bits)] {
+                assert_eq!(sample_from_f32_lanes(u), sample_from_f32(u), "{bits:#x}");
+            }
+        }
+        assert_eq!(sample_from_f32_lanes(f32::NAN), 0);
+    }
+
+    #[test]
+    fn high_half_conversion_is_the_correctly_rounded_division() {
+        for hi in 0..=u16::MAX {
+            for (r, m) in [(1, 0), (2, u16::MAX)] {
+                let n = 3 * u32::from(hi) + r;
+                let exact = n as f32 / 3.0 * (1.0 / 65536.0);
+                assert_eq!(
+                    centroid_from_high_half(hi, m).to_bits(),
+                    exact.to_bits(),
+                    "hi = {hi}, r = {r}"
+                );
+            }
         }
     }
 

@@ -146,15 +146,47 @@ const BLOCK: usize = 64;
 /// plain loop over arrays of one lane width, let the compiler vectorize each at its own
 /// width (one fused loop would run at the 32-bit width throughout).
 pub(super) fn sample_blocked(samples: &[u32], out: &mut [Barycentric]) {
+    blocked(
+        samples,
+        |u| u,
+        out,
+        |a, b, m| {
+            let low01 = u32::from(0x5555 ^ (m & 0xFFFE));
+            let low2 = u32::from(0x5556 ^ (m & 0xFFFC));
+            Barycentric::from_bits_unchecked_sum(
+                (u32::from(a) << 16) | low01,
+                (u32::from(b) << 16) | low01,
+                (u32::from(high_b2(a, b, m)) << 16) | low2,
+            )
+        },
+    );
+}
+
+/// The high half of `b2` from those of `b0`, `b1` and `m = -p` (the derivation above).
+#[inline(always)]
+pub(super) const fn high_b2(a: u16, b: u16, m: u16) -> u16 {
+    (!a.wrapping_add(b)).wrapping_add(m)
+}
+
+/// The three passes of [`sample_blocked`] over `input` converted by `to_u32`, with
+/// `emit(hi0, hi1, m)` producing each output from the high halves of `b0`, `b1` and
+/// `m = -p` (`0` or `0xFFFF`). `out.len()` must equal `input.len()`.
+#[inline(always)]
+pub(super) fn blocked<I: Copy, O>(
+    input: &[I],
+    to_u32: impl Fn(I) -> u32,
+    out: &mut [O],
+    emit: impl Fn(u16, u16, u16) -> O,
+) {
     // Reused by every block (zeroed once); past the end of a short last block pass 2
     // works on stale lanes whose results are never read.
     let mut hi = [0u16; BLOCK];
     let mut lo = [0u16; BLOCK];
     let mut m = [0u16; BLOCK];
-    for (block, out) in samples.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
+    for (block, out) in input.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
         // Pass 1 (32-bit lanes): the unzip, split into halves.
         for ((h, l), &u) in hi.iter_mut().zip(lo.iter_mut()).zip(block) {
-            let v = unzip_u32(!u);
+            let v = unzip_u32(!to_u32(u));
             *h = (v >> 16) as u16;
             *l = v as u16;
         }
@@ -172,16 +204,9 @@ pub(super) fn sample_blocked(samples: &[u32], out: &mut [Barycentric]) {
             *l = ll.wrapping_sub((ll << 1) & s).wrapping_add(mm);
             *m = mm;
         }
-        // Pass 3 (32-bit lanes): b2's high half, the low halves, the stores.
+        // Pass 3 (32-bit lanes): the outputs.
         for (((o, &a), &b), &mm) in out.iter_mut().zip(&hi).zip(&lo).zip(&m) {
-            let low01 = u32::from(0x5555 ^ (mm & 0xFFFE));
-            let low2 = u32::from(0x5556 ^ (mm & 0xFFFC));
-            let c = (!a.wrapping_add(b)).wrapping_add(mm);
-            *o = Barycentric::from_bits_unchecked_sum(
-                (u32::from(a) << 16) | low01,
-                (u32::from(b) << 16) | low01,
-                (u32::from(c) << 16) | low2,
-            );
+            *o = emit(a, b, mm);
         }
     }
 }

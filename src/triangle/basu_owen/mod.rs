@@ -84,10 +84,21 @@ pub fn sample_slice(samples: &[u32], out: &mut [Barycentric]) -> Result<(), Leng
 
 /// [`sample_f32`] over a slice: `out[i] = sample_f32(samples[i])`.
 ///
+/// Bit-identical to `sample_f32` element by element (tested on every `f32` below one and
+/// the special values), computed like [`sample_slice`] in blocks with a division-free
+/// conversion to `f32`.
+///
 /// # Errors
 /// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
 pub fn sample_f32_slice(samples: &[f32], out: &mut [[f32; 3]]) -> Result<(), LengthMismatch> {
-    map_slice(samples, out, sample_f32)
+    if samples.len() != out.len() {
+        return Err(LengthMismatch {
+            input: samples.len(),
+            output: out.len(),
+        });
+    }
+    float::sample_f32_blocked(samples, out);
+    Ok(())
 }
 
 /// [`invert`] over a slice: `out[i] = invert(points[i])`.
