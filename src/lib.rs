@@ -3,11 +3,16 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+// Only the `std` feature links std, for its float intrinsics (`float_math`).
+#[cfg(feature = "std")]
+extern crate std;
+
 mod barycentric;
 mod batch;
 pub mod bits;
 mod error;
 pub mod generators;
+mod float_math;
 mod sample_format;
 pub mod spherical;
 pub mod triangle;

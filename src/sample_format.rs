@@ -42,10 +42,12 @@ pub(crate) const F32_BELOW_ONE: f32 = 1.0 - f32::EPSILON / 2.0;
 #[inline]
 #[must_use]
 pub(crate) fn clamp_unit_f32(u: f32) -> f32 {
-    if u.is_nan() || u <= 0.0 {
-        0.0
-    } else if u < 1.0 {
-        u
+    // Two selects, which vectorize (`u > 0.0` is false for NaN and for both zeros); the
+    // same cases as `if u.is_nan() || u <= 0.0 { 0.0 } else if u < 1.0 { u } else { .. }`,
+    // whose `||` kept the loops of the f32 maps scalar.
+    let positive = if u > 0.0 { u } else { 0.0 };
+    if positive < 1.0 {
+        positive
     } else {
         F32_BELOW_ONE
     }

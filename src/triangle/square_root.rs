@@ -8,7 +8,7 @@
 //! | function | direction | arithmetic |
 //! |---|---|---|
 //! | [`sample`] / [`invert`] | `[u32; 2]` ↔ [`Barycentric`] | integers, exact integer square root |
-//! | [`sample_f32`] / [`invert_f32`] | `[f32; 2]` ↔ `[f32; 3]` | `f32` (`libm::sqrtf`), pbrt's formula |
+//! | [`sample_f32`] / [`invert_f32`] | `[f32; 2]` ↔ `[f32; 3]` | `f32` (`libm::sqrtf`, or std's with the `std` feature), pbrt's formula |
 //! | [`pdf`] | density | `2` |
 //! | [`sample_slice`], [`invert_slice`] | slices | the scalar maps over slices |
 //!
@@ -130,7 +130,7 @@ pub const fn pdf(_b: Barycentric) -> f32 {
 #[inline]
 #[must_use]
 pub fn sample_f32(u: [f32; 2]) -> [f32; 3] {
-    let su = libm::sqrtf(clamp_unit_f32(u[0]));
+    let su = crate::float_math::sqrtf(clamp_unit_f32(u[0]));
     let b1 = clamp_unit_f32(u[1]) * su;
     [1.0 - su, b1, su - b1]
 }

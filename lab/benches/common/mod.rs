@@ -193,7 +193,7 @@ cases! {
         |i, o| uniform::sample_slice(&i.u32_pairs, &mut o.bary).unwrap();
     uniform_sample_f32, "uniform::sample_f32, traditional sqrt (scalar)", N,
         |i, o| scalar(&i.f32_pairs, &mut o.f32x3, uniform::sample_f32);
-    uniform_sample_f32_loop, "crate's own uniform::sample_f32 (libm sqrtf) over a slice (plain loop; no slice fn)", N,
+    uniform_sample_f32_loop, "crate's own uniform::sample_f32 (std sqrt: lab enables the std feature) over a slice (plain loop)", N,
         |i, o| slice_loop(&i.f32_pairs, &mut o.f32x3, uniform::sample_f32);
     low_distortion_sample, "low_distortion::sample, fixed point (scalar)", N,
         |i, o| scalar(&i.u32_pairs, &mut o.bary, low_distortion::sample);
