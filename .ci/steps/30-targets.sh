@@ -11,7 +11,7 @@ targets=(thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imc-unknown-none-elf wa
 no_std_features=$(cargo metadata --no-deps --format-version 1 |
   python3 -c 'import json,sys; p=[p for p in json.load(sys.stdin)["packages"] if p["name"]=="trisample"][0]; print(",".join(f for f in p["features"] if f not in ("default","std")))')
 for t in "${targets[@]}"; do
-  if [[ $t == wasm32-unknown-unknown ]]; then all=(--all-features); skip=(); else all=(--features "$no_std_features"); skip=(--exclude-features std); fi
+  if [[ $t == wasm32-unknown-unknown ]]; then all=(--all-features); else all=(--features "$no_std_features"); fi
   cargo build --quiet --release --lib --target "$t"
   cargo build --quiet --release --lib --target "$t" "${all[@]}"
 done
