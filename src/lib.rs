@@ -3,10 +3,15 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+// Only the `std` feature links std, for its float intrinsics (`float_math`).
+#[cfg(feature = "std")]
+extern crate std;
+
 mod barycentric;
 mod batch;
 pub mod bits;
 mod error;
+mod float_math;
 pub mod generators;
 pub mod mesh;
 mod sample_format;

@@ -48,7 +48,8 @@ commands:
                        time the slice form over N generated inputs (default 2^20), print
                        `ns_per_sample X` last; mappings: basu-owen, basu-owen-f32, uniform,
                        uniform-f32, low-distortion, low-distortion-f32, arvo,
-                       spherical-basu-owen (both on the octant)
+                       spherical-basu-owen (both on the octant); baselines (not
+                       library code): plain-std-sqrt-u32, plain-std-sqrt-f32
   mesh --obj FILE --count N [--sets K] [--seed S] [--owen4 | --exact | --random]
                        points on a whole OBJ mesh, `set index triangle b0 b1 b2 x y z`
                        (see `sample mesh --help`)
