@@ -323,9 +323,21 @@ pub extern "C" fn pmj02_scratch_words(blue_noise: u32, n: u32) -> u32 {
 
 /// `n` outputs of `Pcg32::new(seed, stream)` (each a (high, low) word pair) to `out`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pcg32(seed_hi: u32, seed_lo: u32, stream_hi: u32, stream_lo: u32, n: u32, out: u32) -> i32 {
-    let mut rng = trisample::generators::random::Pcg32::new(join(seed_hi, seed_lo), join(stream_hi, stream_lo));
-    let Some(slice) = region(out, n as usize) else { return E_RANGE };
+pub extern "C" fn pcg32(
+    seed_hi: u32,
+    seed_lo: u32,
+    stream_hi: u32,
+    stream_lo: u32,
+    n: u32,
+    out: u32,
+) -> i32 {
+    let mut rng = trisample::generators::random::Pcg32::new(
+        join(seed_hi, seed_lo),
+        join(stream_hi, stream_lo),
+    );
+    let Some(slice) = region(out, n as usize) else {
+        return E_RANGE;
+    };
     for o in slice {
         *o = rng.next_u32();
     }
