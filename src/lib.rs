@@ -29,4 +29,4 @@ pub use mesh::{Mesh, MeshError, MeshSample};
 pub use sample_format::{sample_from_f32, sample_from_f64, sample_to_f32};
 pub use triangle::mapping::Mapping;
 pub use triangle::world::{FixedTriangle, Triangle, TriangleError};
-pub use triangle::{basu_owen, low_distortion, square_root, uniform, vertices};
+pub use triangle::{basu_owen, light_choice, low_distortion, square_root, uniform, vertices};

@@ -7,7 +7,9 @@ cargo run --release -p trisample-lab --example report -- --quick > /dev/null
 out="${CARGO_TARGET_DIR:-target}/report"
 for f in summary.md report.md tables.csv index.html discrepancy.svg \
          convergence_smooth.svg convergence_edge.svg convergence_light.svg convergence_shadowed.svg \
-         render_large_reference.png render_small_reference.png; do
+         render_large_reference.png render_small_reference.png \
+         seed_conditions.csv seed_conditions.md geometry_map.csv geometry_law.csv geometry_map.svg \
+         seed_large_reference.png seed_small_pbrt-style_mis-on_hybrid_error.png; do
   [ -s "$out/$f" ] || { echo "report: missing $out/$f"; exit 1; }
 done
 missing=0
@@ -16,4 +18,11 @@ for f in $(grep -o 'src="[^"]*"' "$out/index.html" | sed 's/src="//; s/"$//'); d
 done
 [ "$missing" = 0 ]
 grep -q '^| large | 16 |' "$out/summary.md" || { echo "report: no render row in summary.md"; exit 1; }
+# The issue's CSV contracts: exact headers, and every baseline (with the hybrid rows).
+[ "$(head -1 "$out/seed_conditions.csv")" = "light,spp,baseline,mis,region,ratio,ratio_stderr" ] || { echo "report: seed_conditions.csv header"; exit 1; }
+[ "$(head -1 "$out/geometry_map.csv")" = "baseline,n,r_over_h,d_over_r,ratio" ] || { echo "report: geometry_map.csv header"; exit 1; }
+for b in pbrt-style fresh pbrt-style+hybrid fresh+hybrid; do
+  grep -q "^large,16,$b,on,image," "$out/seed_conditions.csv" || { echo "report: no $b row in seed_conditions.csv"; exit 1; }
+done
+if grep -Eq ',(NaN|inf)' "$out/seed_conditions.csv"; then echo "report: non-finite ratio in seed_conditions.csv"; exit 1; fi
 echo "report: $(grep -o 'src="' "$out/index.html" | wc -l) linked outputs present"

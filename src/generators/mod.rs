@@ -43,6 +43,7 @@ pub mod blue_noise;
 mod blue_noise_tile;
 pub mod lattice;
 pub mod pmj;
+pub mod pmj02bn_sampler;
 pub mod radical_inverse;
 pub mod random;
 pub mod scramble;

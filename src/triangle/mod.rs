@@ -12,6 +12,7 @@
 //! ```
 
 pub mod basu_owen;
+pub mod light_choice;
 pub mod low_distortion;
 pub mod mapping;
 pub mod square_root;

@@ -7,16 +7,21 @@
 //!
 //! Everything is written to `target/report/` (or `--out DIR`): the figures (SVG), the
 //! renders and their error images (PNG), log-log plots (SVG), `summary.md`,
-//! `report.md` (every table), `tables.csv` and `index.html` (all of it on one page).
+//! `report.md` (every table), `tables.csv` and `index.html` (all of it on one page);
+//! the seed's experiment under the seed's conditions (`seed_conditions.csv`,
+//! `seed_conditions.md`, `seed_*.png`) and the geometry map (`geometry_map.csv`,
+//! `geometry_law.csv`, `geometry_map.svg`).
 //! The summary table is also printed.
 
 mod convergence;
 mod discrepancy;
 mod figures;
 mod geometry;
+mod geometry_map;
 mod methods;
 mod progress;
 mod render;
+mod seed_conditions;
 mod spherical;
 mod summary;
 mod svg;
@@ -120,6 +125,27 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             16,
         )
     };
+    let map = geometry_map::run(if args.quick { 128 } else { 1024 }, args.threads);
+    std::fs::write(out.join("geometry_map.csv"), geometry_map::csv(&map))?;
+    std::fs::write(out.join("geometry_law.csv"), geometry_map::law_csv(&map))?;
+    let seed_cfg = seed_conditions::Config {
+        width: if args.quick { 64 } else { 128 },
+        height: if args.quick { 48 } else { 96 },
+        spps: vec![4, 16, 64, 256],
+        reps: if args.quick { 2 } else { 8 },
+        threads: args.threads,
+        image_spp: 16,
+    };
+    let seed = seed_conditions::run(&seed_cfg, out)?;
+    std::fs::write(out.join("seed_conditions.csv"), seed_conditions::csv(&seed))?;
+    std::fs::write(out.join("geometry_map.svg"), geometry_map::svg(&map))?;
+    let seed_md = format!(
+        "{}\n### Where Basu–Owen wins: the geometry map\n\n{}",
+        seed_conditions::markdown(&seed),
+        geometry_map::markdown(&map)
+    );
+    std::fs::write(out.join("seed_conditions.md"), &seed_md)?;
+    let seed_html = seed_conditions::html(&seed, seed_cfg.image_spp, &seed_md);
     let figures = figures::run(out)?;
     let render = render::run(&render_cfg, out)?;
     let (conv, integrands) = convergence::run(&conv_ns, conv_reps, args.threads, out)?;
@@ -134,6 +160,8 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         integrands: &integrands,
         discrepancy: &disc,
         spherical: sph.as_ref(),
+        seed_html: &seed_html,
+        seed_md: &seed_md,
         seconds: started.elapsed().as_secs_f64(),
     };
     let text = summary::summary(&all);

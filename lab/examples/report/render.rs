@@ -85,21 +85,23 @@ pub fn scene() -> Scene {
 
 /// What a primary ray sees.
 #[derive(Clone, Copy)]
-struct Hit {
-    x: V3,
-    n: V3,
-    albedo: f64,
-    on_ground: bool,
+pub struct Hit {
+    pub x: V3,
+    pub n: V3,
+    pub albedo: f64,
+    pub on_ground: bool,
 }
 
-fn primary(scene: &Scene, width: usize, height: usize, px: usize, py: usize) -> Option<Hit> {
+/// The hit of the primary ray through the point `(fx, fy)` of the image plane, in
+/// pixels from the top left corner (`px + 0.5` is the centre of pixel column `px`).
+pub fn primary(scene: &Scene, width: usize, height: usize, fx: f64, fy: f64) -> Option<Hit> {
     let forward = (scene.look_at - scene.camera).normalized();
     let right = forward.cross(V3(0.0, 1.0, 0.0)).normalized();
     let up = right.cross(forward);
     let tan = (scene.fov_y_degrees.to_radians() * 0.5).tan();
     let aspect = width as f64 / height as f64;
-    let sx = ((px as f64 + 0.5) / width as f64 * 2.0 - 1.0) * tan * aspect;
-    let sy = (1.0 - (py as f64 + 0.5) / height as f64 * 2.0) * tan;
+    let sx = (fx / width as f64 * 2.0 - 1.0) * tan * aspect;
+    let sy = (1.0 - fy / height as f64 * 2.0) * tan;
     let d = (forward + right * sx + up * sy).normalized();
     let o = scene.camera;
     let box_hit = scene.boxx.hit(o, d, 1e-9, f64::INFINITY);
@@ -122,7 +124,7 @@ fn primary(scene: &Scene, width: usize, height: usize, px: usize, py: usize) -> 
 }
 
 /// The light's normal on the side it emits (downwards).
-fn emitting_normal(light: &Tri) -> V3 {
+pub fn emitting_normal(light: &Tri) -> V3 {
     let n = light.unit_normal();
     if n.1 > 0.0 { -n } else { n }
 }
@@ -130,14 +132,14 @@ fn emitting_normal(light: &Tri) -> V3 {
 /// Where a pixel is, for the error breakdown: on the box, or on the ground fully lit,
 /// in the penumbra, or in the umbra (where every estimator is exactly zero).
 pub const REGIONS: [&str; 4] = ["box", "lit ground", "penumbra", "umbra"];
-const BOX: usize = 0;
-const LIT: usize = 1;
-const PENUMBRA: usize = 2;
-const UMBRA: usize = 3;
+pub const BOX: usize = 0;
+pub const LIT: usize = 1;
+pub const PENUMBRA: usize = 2;
+pub const UMBRA: usize = 3;
 
 /// Exact outgoing radiance at a hit, `albedo/π · L_e · ∫_visible cos θ dω`, and the
 /// hit's region (an index into [`REGIONS`]).
-fn reference_radiance(scene: &Scene, light: &Light, hit: &Hit) -> (f64, usize) {
+pub fn reference_radiance(scene: &Scene, light: &Light, hit: &Hit) -> (f64, usize) {
     let poly = clip_by_plane(&light.tri.vertices(), hit.x, hit.n);
     let mut e = cosine_integral(&poly, hit.x, hit.n);
     let mut region = BOX;
@@ -186,19 +188,39 @@ fn reference_radiance(scene: &Scene, light: &Light, hit: &Hit) -> (f64, usize) {
 /// One light sample's contribution (area sampling: divide by the density `1/area`).
 #[inline]
 fn contribution(scene: &Scene, light: &Light, nl: V3, area: f64, hit: &Hit, bary: [f64; 3]) -> f64 {
+    light_sample(scene, light, nl, area, hit, bary).0
+}
+
+/// One light sample by area sampling at barycentric `bary`: its contribution (divided
+/// by the density `1/area`) and the sample's density with respect to solid angle at
+/// the hit, `r² / (cos θ_l · area)` (for multiple importance sampling; 0 when the
+/// sample faces away, whatever the visibility).
+#[inline]
+pub fn light_sample(
+    scene: &Scene,
+    light: &Light,
+    nl: V3,
+    area: f64,
+    hit: &Hit,
+    bary: [f64; 3],
+) -> (f64, f64) {
     let p = light.tri.at(bary);
     let d = p - hit.x;
     let r2 = d.dot(d);
     let cos_r = hit.n.dot(d);
     let cos_l = -nl.dot(d);
     if cos_r <= 0.0 || cos_l <= 0.0 {
-        return 0.0;
+        return (0.0, 0.0);
     }
+    // cos_r and cos_l are unnormalized (times r): the density is r³ / (cos_l · area).
+    let pdf = r2 * r2.sqrt() / (cos_l * area);
     let o = hit.x + hit.n * 1e-7;
     if scene.boxx.blocks(o, p - o, 1e-9, 1.0) {
-        return 0.0;
+        return (0.0, pdf);
     }
-    hit.albedo / std::f64::consts::PI * light.radiance * cos_r * cos_l / (r2 * r2) * area
+    let value =
+        hit.albedo / std::f64::consts::PI * light.radiance * cos_r * cos_l / (r2 * r2) * area;
+    (value, pdf)
 }
 
 /// One row of the results: a method at one light and sample count.
@@ -247,7 +269,7 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
     let scene = scene();
     let (w, h) = (cfg.width, cfg.height);
     let hits: Vec<Option<Hit>> = (0..w * h)
-        .map(|i| primary(&scene, w, h, i % w, i / w))
+        .map(|i| primary(&scene, w, h, (i % w) as f64 + 0.5, (i / w) as f64 + 0.5))
         .collect();
     let classified: Vec<Vec<(f64, usize)>> = scene
         .lights
@@ -462,7 +484,7 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
     })
 }
 
-fn percentile(v: &[f64], q: f64) -> f64 {
+pub fn percentile(v: &[f64], q: f64) -> f64 {
     let mut s: Vec<f64> = v.iter().copied().filter(|x| *x > 0.0).collect();
     if s.is_empty() {
         return 1.0;
@@ -472,7 +494,7 @@ fn percentile(v: &[f64], q: f64) -> f64 {
 }
 
 /// Linear radiance to an 8-bit grey PNG (exposure, clamp, sRGB-like 1/2.2 gamma).
-fn write_png(
+pub fn write_png(
     path: &Path,
     w: usize,
     h: usize,

@@ -17,6 +17,9 @@ pub struct All<'a> {
     pub integrands: &'a [Integrand],
     pub discrepancy: &'a discrepancy::Table,
     pub spherical: Option<&'a convergence::Table>,
+    /// The seed's conditions section (HTML) and its Markdown (tables and the map).
+    pub seed_html: &'a str,
+    pub seed_md: &'a str,
     pub seconds: f64,
 }
 
@@ -304,6 +307,7 @@ pub fn write_all(a: &All, out: &Path, summary_md: &str) -> std::io::Result<()> {
             }
         }
     }
+    let _ = writeln!(full, "\n## The seed's conditions\n\n{}", a.seed_md);
     let _ = writeln!(full, "\n## Summary\n\n{summary_md}");
     let missing: Vec<String> = a
         .figures
@@ -337,8 +341,11 @@ pub fn write_all(a: &All, out: &Path, summary_md: &str) -> std::io::Result<()> {
     std::fs::write(out.join("tables.csv"), csv)?;
 
     let mut html = String::from(
-        "<!doctype html><meta charset=\"utf-8\"><title>trisample report</title>\n<style>body{font-family:sans-serif;max-width:1400px;margin:auto}img{image-rendering:pixelated;margin:2px}figure{display:inline-block;margin:4px}pre{font-size:12px}</style>\n<h1>trisample report</h1>\n<h2>Figures</h2>\n",
+        "<!doctype html><meta charset=\"utf-8\"><title>trisample report</title>\n<style>body{font-family:sans-serif;max-width:1400px;margin:auto}img{image-rendering:pixelated;margin:2px}figure{display:inline-block;margin:4px}pre{font-size:12px}</style>\n<h1>trisample report</h1>\n",
     );
+    html.push_str(crate::seed_conditions::HTML_SCRIPT);
+    html.push_str(a.seed_html);
+    html.push_str("<h2>Figures</h2>\n");
     for f in a.figures {
         match &f.missing {
             None => {

@@ -27,6 +27,7 @@ use trisample::generators::blue_noise::{
 };
 use trisample::generators::lattice::RotatedLattice;
 use trisample::generators::pmj::{self, Pmj02Iter, Variant};
+use trisample::generators::pmj02bn_sampler::{Pmj02BnSampler, permutation_element};
 use trisample::generators::radical_inverse::{
     VanDerCorput2, VanDerCorput4, invert_van_der_corput_base2, invert_van_der_corput_base4,
     van_der_corput_base2, van_der_corput_base4,
@@ -45,6 +46,7 @@ use trisample::{
     Barycentric, Barycentric64, basu_owen, bits, low_distortion, sample_from_f32, sample_from_f64,
     sample_to_f32, uniform, vertices,
 };
+use trisample::light_choice::{self, LightGeometry, TwoDimensionalSamples};
 use trisample::{Error, FixedTriangle, Triangle, TriangleError};
 
 /// An input the optimiser knows nothing about.
@@ -222,6 +224,13 @@ fn exercise() {
         keep(t.invert::<BasuOwen64>(any([0.0; 3])));
         keep(t.invert::<SquareRoot>(any([0.0; 3])));
         keep(t.invert::<LowDistortion>(any([0.0; 3])));
+        let samples = if any(false) {
+            TwoDimensionalSamples::PbrtStyle
+        } else {
+            TwoDimensionalSamples::FreshNets
+        };
+        keep(light_choice::choose(&t, any([0.0; 3]), any([0.0; 3]), samples));
+        keep(LightGeometry::new(&t, any([0.0; 3]), any([0.0; 3])).choose(samples));
     }
     if let Ok(t) = Triangle::new(any([[0.0f32; 2]; 3])) {
         keep(t.sample::<BasuOwen>(any(0)));
@@ -337,6 +346,19 @@ fn exercise() {
         keep(it.error());
         keep(it.points().len());
     }
+
+    keep(Pmj02BnSampler::fill_tables(
+        any(0),
+        any(2),
+        any(&mut pmj_out[..]),
+        any(&mut scratch[..]),
+    ));
+    if let Ok(sampler) = Pmj02BnSampler::new(any(&pmj_out[..]), any(2), any(0)) {
+        keep(sampler.set_len());
+        keep(sampler.pixel_2d(any([0; 2]), any(0)).fill(any(&mut pairs[..])));
+        keep(sampler.pixel_1d(any([0; 2]), any(0), any(16)).fill(any(&mut samples[..])));
+    }
+    keep(permutation_element(any(0), any(16), any(0)));
 
     keep(blue_noise_rank(any(0), any(0), any(0)));
     keep(blue_noise_offset(any(0), any(0), any(0)));

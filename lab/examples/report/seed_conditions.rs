@@ -1,0 +1,801 @@
+//! The seed's rendering experiment under the seed's own conditions (issue 12).
+//!
+//! The scene of [`render`](crate::render), rendered as Pharr's post did: `spp` pixel
+//! samples per pixel with a box pixel filter (each sample's camera ray through a point
+//! of the pixel), one light sample per pixel sample, and optionally multiple importance
+//! sampling with a cosine-weighted BSDF sample and the power heuristic. Every sample
+//! dimension comes from one sampler per baseline:
+//!
+//! - **pbrt-style** ("the seed's conditions"): pbrt-v4's `PMJ02BNSampler` design,
+//!   [`Pmj02BnSampler`]: three shared pmj02bn sequences (pixel position, light, BSDF),
+//!   the first `spp` points per pixel, shifted per pixel and dimension by the
+//!   blue-noise tile;
+//! - **fresh** ("strong baseline"): a freshly randomized pmj02bn net per pixel and
+//!   dimension.
+//!
+//! The traditional map reads the light dimensions' 2-D points; Basu–Owen reads the
+//! sampler's 1-D form at the same dimension (pbrt's `(perm(i) + δ)/spp` with the
+//! pixel's blue-noise `δ`: for `spp = 4^k` exactly base-4 van der Corput with a
+//! blue-noise Cranley–Patterson rotation, the seed's input). Pixel and BSDF points are the same
+//! for both, so each baseline's rows differ only in the light samples. The hybrid takes
+//! Basu–Owen's or the traditional map's light samples, as [`trisample::light_choice`]
+//! says for that baseline at the pixel's first shading point, for the whole pixel.
+//!
+//! **Reference:** the exact radiance (as in `render`) averaged over each pixel: 4 x 4
+//! Gauss–Legendre where every probe of a 7 x 7 grid sees the same surface, a 48 x 48
+//! midpoint grid where a silhouette crosses the pixel. A repetition uses other shared
+//! tables (pbrt-style), other seeds (fresh) and a toroidal shift of the blue-noise
+//! lookups, so repetitions are independent.
+
+// Numeric tables indexed by light, MIS, method and region read clearest as index loops.
+#![allow(clippy::needless_range_loop)]
+
+use crate::geometry::{Tri, V3, gauss_legendre};
+use crate::progress;
+use crate::render::{self, BOX, Hit, LIT, PENUMBRA, Scene};
+use std::fmt::Write as _;
+use std::path::Path;
+use std::time::Instant;
+use trisample::Triangle;
+use trisample::generators::Generator as _;
+use trisample::generators::pmj::{self, Variant};
+use trisample::generators::pmj02bn_sampler::Pmj02BnSampler;
+use trisample::generators::random::hash32_pair;
+use trisample::light_choice::{Choice, TwoDimensionalSamples, choose};
+use trisample::{basu_owen, square_root};
+
+pub struct Config {
+    pub width: usize,
+    pub height: usize,
+    pub spps: Vec<usize>,
+    pub reps: usize,
+    pub threads: usize,
+    /// The spp whose first repetition is written as images.
+    pub image_spp: usize,
+}
+
+pub const BASELINES: [&str; 2] = ["pbrt-style", "fresh"];
+pub const METHODS: [&str; 3] = ["traditional", "basu-owen", "hybrid"];
+pub const MIS: [&str; 2] = ["off", "on"];
+/// The CSV's regions: the whole image, then three of `render::REGIONS`.
+pub const REGIONS: [&str; 4] = ["image", "box", "lit-ground", "penumbra"];
+/// Sample dimensions, numbered as in pbrt (a 2-D request takes two).
+const DIM_PIXEL: u32 = 0;
+const DIM_LIGHT: u32 = 2;
+const DIM_BSDF: u32 = 4;
+const SETS: usize = 3;
+
+pub struct Results {
+    pub lights: Vec<&'static str>,
+    pub spps: Vec<usize>,
+    pub reps: usize,
+    pub width: usize,
+    pub height: usize,
+    /// `mse[index(light, spp, baseline, mis, method, region)][rep]`.
+    pub mse: Vec<Vec<f64>>,
+    /// Per light, baseline and region: the fraction of shading points where the hybrid
+    /// chose Basu–Owen.
+    pub hybrid_share: Vec<[[f64; 4]; 2]>,
+    /// The error images' colour scale (±), per light and baseline.
+    pub error_scale: Vec<[f64; 2]>,
+    pub reference_seconds: f64,
+    pub seconds: f64,
+}
+
+impl Results {
+    pub fn index(
+        &self,
+        light: usize,
+        spp: usize,
+        baseline: usize,
+        mis: usize,
+        method: usize,
+        region: usize,
+    ) -> usize {
+        ((((light * self.spps.len() + spp) * 2 + baseline) * 2 + mis) * 3 + method) * 4 + region
+    }
+
+    /// MSE(traditional) / MSE(method) over the repetitions, with its standard error
+    /// (the ratio estimator's: `sqrt(Σ (A_k − r B_k)² / (m (m − 1))) / mean(B)`, paired
+    /// repetitions).
+    pub fn ratio(
+        &self,
+        light: usize,
+        spp: usize,
+        baseline: usize,
+        mis: usize,
+        method: usize,
+        region: usize,
+    ) -> (f64, f64) {
+        let a = &self.mse[self.index(light, spp, baseline, mis, 0, region)];
+        let b = &self.mse[self.index(light, spp, baseline, mis, method, region)];
+        let m = a.len() as f64;
+        let (sa, sb) = (a.iter().sum::<f64>(), b.iter().sum::<f64>());
+        let r = sa / sb;
+        if a.len() < 2 {
+            return (r, f64::NAN);
+        }
+        let ss: f64 = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (x - r * y) * (x - r * y))
+            .sum();
+        (r, (ss / (m * (m - 1.0))).sqrt() / (sb / m))
+    }
+}
+
+/// The box-filtered exact reference of every pixel and the region of its centre.
+fn references(scene: &Scene, w: usize, h: usize, threads: usize) -> Vec<Vec<(f64, usize)>> {
+    let gl = gauss_legendre(4);
+    let pb = progress::bar((w * h) as u64, "seed conditions: reference");
+    let per_pixel = progress::par_map(w * h, threads, &pb, |i| {
+        let (px, py) = ((i % w) as f64, (i / w) as f64);
+        let surface = |fx: f64, fy: f64| {
+            render::primary(scene, w, h, px + fx, py + fy).map(|hit| {
+                (
+                    hit.on_ground,
+                    (hit.n.0 * 4.0 + hit.n.1 * 2.0 + hit.n.2) as i32,
+                )
+            })
+        };
+        let probe = surface(0.0, 0.0);
+        let uniform = (0..7)
+            .flat_map(|a| (0..7).map(move |b| (a as f64 / 6.0, b as f64 / 6.0)))
+            .all(|(fx, fy)| surface(fx, fy) == probe);
+        let centre = render::primary(scene, w, h, px + 0.5, py + 0.5);
+        scene
+            .lights
+            .iter()
+            .map(|light| {
+                let radiance = |fx: f64, fy: f64| {
+                    render::primary(scene, w, h, px + fx, py + fy)
+                        .map_or(0.0, |hit| render::reference_radiance(scene, light, &hit).0)
+                };
+                let value = if uniform {
+                    gl.iter()
+                        .flat_map(|&(x, wx)| gl.iter().map(move |&(y, wy)| (x, y, wx * wy)))
+                        .map(|(x, y, wt)| wt * radiance(x, y))
+                        .sum()
+                } else {
+                    let n = 48;
+                    let step = 1.0 / n as f64;
+                    (0..n * n)
+                        .map(|k| {
+                            radiance(((k % n) as f64 + 0.5) * step, ((k / n) as f64 + 0.5) * step)
+                        })
+                        .sum::<f64>()
+                        / (n * n) as f64
+                };
+                let region = centre.map_or(usize::MAX, |hit| {
+                    render::reference_radiance(scene, light, &hit).1
+                });
+                (value, region)
+            })
+            .collect::<Vec<_>>()
+    });
+    (0..scene.lights.len())
+        .map(|l| per_pixel.iter().map(|p| p[l]).collect())
+        .collect()
+}
+
+/// `[0, 1)` from a 0.32 fixed-point sample.
+fn unit(u: u32) -> f64 {
+    f64::from(u) * (1.0 / 4_294_967_296.0)
+}
+
+/// A cosine-weighted direction about `n` (Malley's method on Shirley–Chiu's concentric
+/// disk, as pbrt's `SampleCosineHemisphere`).
+fn cosine_direction(n: V3, u: [u32; 2]) -> V3 {
+    let (a, b) = (2.0 * unit(u[0]) - 1.0, 2.0 * unit(u[1]) - 1.0);
+    let (r, phi) = if a == 0.0 && b == 0.0 {
+        (0.0, 0.0)
+    } else if a.abs() > b.abs() {
+        (a, std::f64::consts::FRAC_PI_4 * (b / a))
+    } else {
+        (
+            b,
+            std::f64::consts::FRAC_PI_2 - std::f64::consts::FRAC_PI_4 * (a / b),
+        )
+    };
+    let (x, y) = (r * phi.cos(), r * phi.sin());
+    let z = (1.0 - x * x - y * y).max(0.0).sqrt();
+    // An orthonormal basis about n (Duff et al. 2017).
+    let s = 1f64.copysign(n.2);
+    let aa = -1.0 / (s + n.2);
+    let bb = n.0 * n.1 * aa;
+    let t = V3(1.0 + s * n.0 * n.0 * aa, s * bb, -s * n.0);
+    let bt = V3(bb, s + n.1 * n.1 * aa, -n.1);
+    t * x + bt * y + n * z
+}
+
+/// Where the ray `o + t·d` meets the triangle, `t > 0` (Möller–Trumbore).
+fn hit_triangle(tri: &Tri, o: V3, d: V3) -> Option<f64> {
+    let e1 = tri.b - tri.a;
+    let e2 = tri.c - tri.a;
+    let p = d.cross(e2);
+    let det = e1.dot(p);
+    if det.abs() < 1e-300 {
+        return None;
+    }
+    let inv = 1.0 / det;
+    let s = o - tri.a;
+    let u = s.dot(p) * inv;
+    let q = s.cross(e1);
+    let v = d.dot(q) * inv;
+    if u < 0.0 || v < 0.0 || u + v > 1.0 {
+        return None;
+    }
+    let t = e2.dot(q) * inv;
+    (t > 0.0).then_some(t)
+}
+
+/// The BSDF sample's contribution weighted by the power heuristic against light
+/// sampling (0 when it misses the light or is blocked).
+fn bsdf_sample(
+    scene: &Scene,
+    light: &render::Light,
+    nl: V3,
+    area: f64,
+    hit: &Hit,
+    u: [u32; 2],
+) -> f64 {
+    let d = cosine_direction(hit.n, u);
+    let o = hit.x + hit.n * 1e-7;
+    let Some(t) = hit_triangle(&light.tri, o, d) else {
+        return 0.0;
+    };
+    let cos_l = -nl.dot(d);
+    let cos_r = hit.n.dot(d);
+    if cos_l <= 0.0 || cos_r <= 0.0 {
+        return 0.0;
+    }
+    if hit.on_ground && scene.boxx.blocks(o, d * t, 1e-9, 1.0) {
+        return 0.0;
+    }
+    let p_b = cos_r / std::f64::consts::PI;
+    let p_l = t * t / (cos_l * area);
+    // f · cos / p_b = albedo/π · L · cos / (cos/π) = albedo · L.
+    hit.albedo * light.radiance * p_b * p_b / (p_b * p_b + p_l * p_l)
+}
+
+/// The light sample at `bary`: (unweighted value, value with the MIS weight).
+fn light_pair(
+    scene: &Scene,
+    light: &render::Light,
+    nl: V3,
+    area: f64,
+    hit: &Hit,
+    bary: [f64; 3],
+) -> (f64, f64) {
+    let (value, p_l) = render::light_sample(scene, light, nl, area, hit, bary);
+    if value == 0.0 {
+        return (0.0, 0.0);
+    }
+    // The power heuristic against the BSDF's density cos θ_r / π in the same direction.
+    let d = light.tri.at(bary) - hit.x;
+    let p_b = hit.n.dot(d) / d.len() / std::f64::consts::PI;
+    (value, value * p_l * p_l / (p_l * p_l + p_b * p_b))
+}
+
+/// The slot of a `render` region in [`REGIONS`] (1, 2, 3), or 4 (none: the umbra and
+/// pixels that see nothing).
+fn region_slot(region: usize) -> usize {
+    match region {
+        BOX => 1,
+        LIT => 2,
+        PENUMBRA => 3,
+        _ => 4,
+    }
+}
+
+struct JobOut {
+    /// `se[light][mis][method][region]` summed over pixels.
+    se: Vec<[[[f64; 4]; 3]; 2]>,
+    /// Shading points where the hybrid chose Basu–Owen, and all of them, per light and
+    /// region of the pixel (as `se`).
+    chose_bo: Vec<[[u64; 2]; 4]>,
+    /// `images[light][mis][method]`, only for the image spp's first repetition.
+    images: Vec<[[Vec<f64>; 3]; 2]>,
+}
+
+pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
+    let started = Instant::now();
+    let scene = render::scene();
+    let (w, h) = (cfg.width, cfg.height);
+    let refs = references(&scene, w, h, cfg.threads);
+    let reference_seconds = started.elapsed().as_secs_f64();
+    let max_spp = *cfg.spps.iter().max().expect("at least one spp");
+    let lights: Vec<(V3, f64, Triangle)> = scene
+        .lights
+        .iter()
+        .map(|l| {
+            let t = Triangle::new([l.tri.a.f32(), l.tri.b.f32(), l.tri.c.f32()])
+                .expect("finite light vertices");
+            (render::emitting_normal(&l.tri), l.tri.area(), t)
+        })
+        .collect();
+    // The shared tables of each repetition (pbrt-style).
+    let tables: Vec<Vec<[u32; 2]>> = (0..cfg.reps)
+        .map(|rep| {
+            let mut t = vec![[0u32; 2]; SETS * max_spp];
+            let mut scratch = vec![0u32; pmj::scratch_words(max_spp, Variant::Pmj02Bn)];
+            Pmj02BnSampler::fill_tables(0x5eed_0000 + 16 * rep as u64, SETS, &mut t, &mut scratch)
+                .expect("power-of-two spp");
+            t
+        })
+        .collect();
+    let mut jobs = Vec::new();
+    for baseline in 0..2 {
+        for spp in 0..cfg.spps.len() {
+            for rep in 0..cfg.reps {
+                jobs.push((baseline, spp, rep));
+            }
+        }
+    }
+    jobs.sort_by_key(|&(b, s, _)| std::cmp::Reverse(cfg.spps[s] * (1 + 3 * b)));
+    let pb = progress::bar(jobs.len() as u64, "seed conditions: render");
+    let outputs = progress::par_map(jobs.len(), cfg.threads, &pb, |ji| {
+        let (baseline, si, rep) = jobs[ji];
+        let n = cfg.spps[si];
+        let samples = if baseline == 0 {
+            TwoDimensionalSamples::PbrtStyle
+        } else {
+            TwoDimensionalSamples::FreshNets
+        };
+        let sampler = Pmj02BnSampler::new(&tables[rep], SETS, rep as u32).expect("whole sets");
+        let keep_images = rep == 0 && n == cfg.image_spp;
+        let nl = scene.lights.len();
+        let mut o = JobOut {
+            se: vec![[[[0.0; 4]; 3]; 2]; nl],
+            chose_bo: vec![[[0; 2]; 4]; nl],
+            images: (0..nl)
+                .map(|_| {
+                    std::array::from_fn(|_| {
+                        std::array::from_fn(|_| {
+                            if keep_images {
+                                vec![0.0; w * h]
+                            } else {
+                                Vec::new()
+                            }
+                        })
+                    })
+                })
+                .collect(),
+        };
+        let shift = hash32_pair(rep as u32, 0x5eed);
+        let mut dims = [vec![[0u32; 2]; n], vec![[0u32; 2]; n], vec![[0u32; 2]; n]];
+        let mut one = vec![0u32; n];
+        let mut scratch = vec![0u32; pmj::scratch_words(n, Variant::Pmj02Bn)];
+        for i in 0..w * h {
+            let (px, py) = (i % w, i / w);
+            let pixel = [
+                (px as u32).wrapping_add(shift & 0xffff),
+                (py as u32).wrapping_add(shift >> 16),
+            ];
+            for (d, (buf, dim)) in dims
+                .iter_mut()
+                .zip([DIM_PIXEL, DIM_LIGHT, DIM_BSDF])
+                .enumerate()
+            {
+                if baseline == 0 {
+                    sampler
+                        .pixel_2d(pixel, dim)
+                        .take(n)
+                        .fill(buf)
+                        .expect("spp <= table length");
+                } else {
+                    let seed = u64::from(hash32_pair(i as u32, (rep * 64 + si) as u32)) << 8
+                        | (d as u64) << 4
+                        | 1;
+                    pmj::fill(Variant::Pmj02Bn, seed, buf, &mut scratch).expect("power-of-two spp");
+                }
+            }
+            sampler
+                .pixel_1d(pixel, DIM_LIGHT, n as u32)
+                .fill(&mut one)
+                .expect("n samples");
+            // est[light][mis][method]
+            let mut est = vec![[[0.0f64; 3]; 2]; nl];
+            // The hybrid's choice per pixel and light, made at the first sample's
+            // shading point: switching inside a pixel would split both stratified sets
+            // (it cost 10% on the lit ground's silhouette pixels in a quick run).
+            let mut choices: Vec<Option<Choice>> = vec![None; nl];
+            for k in 0..n {
+                let [ux, uy] = dims[0][k];
+                let Some(hit) =
+                    render::primary(&scene, w, h, px as f64 + unit(ux), py as f64 + unit(uy))
+                else {
+                    continue;
+                };
+                for (li, light) in scene.lights.iter().enumerate() {
+                    let (nrm, area, ref tri) = lights[li];
+                    let trad = light_pair(
+                        &scene,
+                        light,
+                        nrm,
+                        area,
+                        &hit,
+                        square_root::sample(dims[1][k]).to_f64(),
+                    );
+                    let bo = light_pair(
+                        &scene,
+                        light,
+                        nrm,
+                        area,
+                        &hit,
+                        basu_owen::sample(one[k]).to_f64(),
+                    );
+                    let choice = *choices[li]
+                        .get_or_insert_with(|| choose(tri, hit.x.f32(), hit.n.f32(), samples));
+                    let g = region_slot(refs[li][i].1);
+                    for slot in [0, g].into_iter().filter(|&g| g < 4).collect::<Vec<_>>() {
+                        o.chose_bo[li][slot][0] += u64::from(choice == Choice::BasuOwen);
+                        o.chose_bo[li][slot][1] += 1;
+                    }
+                    let hy = if choice == Choice::BasuOwen { bo } else { trad };
+                    let bsdf = bsdf_sample(&scene, light, nrm, area, &hit, dims[2][k]);
+                    let e = &mut est[li];
+                    for (m, v) in [trad, bo, hy].into_iter().enumerate() {
+                        e[0][m] += v.0;
+                        e[1][m] += v.1 + bsdf;
+                    }
+                }
+            }
+            for li in 0..nl {
+                let (reference, region) = refs[li][i];
+                for mis in 0..2 {
+                    for m in 0..3 {
+                        let v = est[li][mis][m] / n as f64;
+                        let err = (v - reference) * (v - reference);
+                        let slot = &mut o.se[li][mis][m];
+                        slot[0] += err;
+                        if let Some(s) = slot.get_mut(region_slot(region)) {
+                            *s += err;
+                        }
+                        if keep_images {
+                            o.images[li][mis][m][i] = v;
+                        }
+                    }
+                }
+            }
+        }
+        o
+    });
+    let seconds = progress::done(&pb, started);
+
+    let nl = scene.lights.len();
+    let mut counts = vec![[0usize; 4]; nl];
+    for (li, c) in counts.iter_mut().enumerate() {
+        c[0] = w * h;
+        for &(_, region) in &refs[li] {
+            if let Some(s) = c.get_mut(region_slot(region)) {
+                *s += 1;
+            }
+        }
+    }
+    let mut res = Results {
+        lights: scene.lights.iter().map(|l| l.name).collect(),
+        spps: cfg.spps.clone(),
+        reps: cfg.reps,
+        width: w,
+        height: h,
+        mse: vec![vec![0.0; cfg.reps]; nl * cfg.spps.len() * 2 * 2 * 3 * 4],
+        hybrid_share: vec![[[0.0; 4]; 2]; nl],
+        error_scale: vec![[0.0; 2]; nl],
+        reference_seconds,
+        seconds,
+    };
+    let mut shares = vec![[[[0u64; 2]; 4]; 2]; nl];
+    for (&(baseline, si, rep), o) in jobs.iter().zip(&outputs) {
+        for li in 0..nl {
+            for mis in 0..2 {
+                for m in 0..3 {
+                    for g in 0..4 {
+                        let idx = res.index(li, si, baseline, mis, m, g);
+                        res.mse[idx][rep] = o.se[li][mis][m][g] / counts[li][g].max(1) as f64;
+                    }
+                }
+            }
+            for g in 0..4 {
+                shares[li][baseline][g][0] += o.chose_bo[li][g][0];
+                shares[li][baseline][g][1] += o.chose_bo[li][g][1];
+            }
+        }
+        if o.images.first().is_some_and(|i| !i[0][0].is_empty()) {
+            let scales = write_images(out, &res, &refs, baseline, o)?;
+            for (li, sc) in scales.into_iter().enumerate() {
+                res.error_scale[li][baseline] = sc;
+            }
+        }
+    }
+    for li in 0..nl {
+        for b in 0..2 {
+            for g in 0..4 {
+                res.hybrid_share[li][b][g] =
+                    shares[li][b][g][0] as f64 / shares[li][b][g][1].max(1) as f64;
+            }
+        }
+    }
+    for (li, light) in res.lights.iter().enumerate() {
+        let reference: Vec<f64> = refs[li].iter().map(|r| r.0).collect();
+        render::write_png(
+            &out.join(format!("seed_{light}_reference.png")),
+            w,
+            h,
+            &reference,
+            exposure(&reference),
+        )?;
+    }
+    Ok(res)
+}
+
+fn exposure(reference: &[f64]) -> f64 {
+    0.85 / render::percentile(reference, 0.99).max(1e-12)
+}
+
+/// Images of one job: `seed_{light}_{baseline}_mis-{on|off}_{method}.png` and the
+/// signed error in a blue–white–red scale shared by the light and baseline.
+fn write_images(
+    out: &Path,
+    res: &Results,
+    refs: &[Vec<(f64, usize)>],
+    baseline: usize,
+    o: &JobOut,
+) -> std::io::Result<Vec<f64>> {
+    let (w, h) = (res.width, res.height);
+    let mut scales = Vec::new();
+    for (li, light) in res.lights.iter().enumerate() {
+        let reference: Vec<f64> = refs[li].iter().map(|r| r.0).collect();
+        let ex = exposure(&reference);
+        let scale = error_scale_from_images(&o.images[li], &reference);
+        for mis in 0..2 {
+            for m in 0..3 {
+                let stem = format!(
+                    "seed_{light}_{}_mis-{}_{}",
+                    BASELINES[baseline], MIS[mis], METHODS[m]
+                );
+                let img = &o.images[li][mis][m];
+                render::write_png(&out.join(format!("{stem}.png")), w, h, img, ex)?;
+                let err: Vec<f64> = img.iter().zip(&reference).map(|(a, b)| a - b).collect();
+                write_signed_png(&out.join(format!("{stem}_error.png")), w, h, &err, scale)?;
+            }
+        }
+        scales.push(scale);
+    }
+    Ok(scales)
+}
+
+/// One scale per light and baseline: the 99th percentile of |error| over its images.
+fn error_scale_from_images(images: &[[Vec<f64>; 3]; 2], reference: &[f64]) -> f64 {
+    let mut all: Vec<f64> = images
+        .iter()
+        .flatten()
+        .flat_map(|img| img.iter().zip(reference).map(|(a, b)| (a - b).abs()))
+        .collect();
+    all.sort_by(f64::total_cmp);
+    all.get(all.len() * 99 / 100)
+        .copied()
+        .unwrap_or(1.0)
+        .max(1e-12)
+}
+
+/// Signed values to RGB: blue below zero, white at zero, red above, saturating at
+/// `±scale`.
+fn write_signed_png(
+    path: &Path,
+    w: usize,
+    h: usize,
+    values: &[f64],
+    scale: f64,
+) -> std::io::Result<()> {
+    let data: Vec<u8> = values
+        .iter()
+        .flat_map(|&v| {
+            let t = (v / scale).clamp(-1.0, 1.0);
+            let fade = (255.0 * (1.0 - t.abs())) as u8;
+            if t >= 0.0 {
+                [255, fade, fade]
+            } else {
+                [fade, fade, 255]
+            }
+        })
+        .collect();
+    let file = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let mut enc = png::Encoder::new(file, w as u32, h as u32);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    let mut writer = enc.write_header().map_err(std::io::Error::other)?;
+    writer
+        .write_image_data(&data)
+        .map_err(std::io::Error::other)?;
+    writer.finish().map_err(std::io::Error::other)
+}
+
+/// `light,spp,baseline,mis,region,ratio,ratio_stderr`: Basu–Owen rows under both
+/// baselines, then the hybrid rows (`pbrt-style+hybrid`, `fresh+hybrid`).
+pub fn csv(res: &Results) -> String {
+    let mut s = String::from("light,spp,baseline,mis,region,ratio,ratio_stderr\n");
+    for (method, suffix) in [(1, ""), (2, "+hybrid")] {
+        for (li, light) in res.lights.iter().enumerate() {
+            for (si, spp) in res.spps.iter().enumerate() {
+                for (b, baseline) in BASELINES.iter().enumerate() {
+                    for (mi, mis) in MIS.iter().enumerate() {
+                        for (g, region) in REGIONS.iter().enumerate() {
+                            let (r, se) = res.ratio(li, si, b, mi, method, g);
+                            let _ = writeln!(
+                                s,
+                                "{light},{spp},{baseline}{suffix},{mis},{region},{r:.4},{se:.4}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    s
+}
+
+/// The Markdown tables: per light and spp, the image-wide ratios of Basu–Owen and the
+/// hybrid under both baselines with MIS on and off, then the regions at 16 spp.
+pub fn markdown(res: &Results) -> String {
+    let mut s = String::new();
+    let f = |(r, se): (f64, f64)| {
+        if se.is_finite() {
+            format!("{r:.2} ± {se:.2}")
+        } else {
+            format!("{r:.2}")
+        }
+    };
+    let _ = writeln!(
+        s,
+        "Ratios MSE(traditional) / MSE(x) on the same baseline's points, mean over {} repetitions ± standard error; above 1 = less error than the traditional map. {}x{} px, box pixel filter, exact box-filtered reference.\n",
+        res.reps, res.width, res.height
+    );
+    let _ = writeln!(
+        s,
+        "| light | spp | MIS | pbrt-style: Basu–Owen | pbrt-style: hybrid | fresh: Basu–Owen | fresh: hybrid |\n|---|---:|---|---:|---:|---:|---:|"
+    );
+    for (li, light) in res.lights.iter().enumerate() {
+        for (si, spp) in res.spps.iter().enumerate() {
+            for (mi, mis) in MIS.iter().enumerate() {
+                let _ = writeln!(
+                    s,
+                    "| {light} | {spp} | {mis} | {} | {} | {} | {} |",
+                    f(res.ratio(li, si, 0, mi, 1, 0)),
+                    f(res.ratio(li, si, 0, mi, 2, 0)),
+                    f(res.ratio(li, si, 1, mi, 1, 0)),
+                    f(res.ratio(li, si, 1, mi, 2, 0)),
+                );
+            }
+        }
+    }
+    if let Some(si) = res.spps.iter().position(|&n| n == 16) {
+        let _ = writeln!(
+            s,
+            "\nBy region at 16 spp (Basu–Owen / hybrid):\n\n| light | MIS | baseline | box | lit ground | penumbra |\n|---|---|---|---:|---:|---:|"
+        );
+        for (li, light) in res.lights.iter().enumerate() {
+            for (mi, mis) in MIS.iter().enumerate() {
+                for (b, baseline) in BASELINES.iter().enumerate() {
+                    let cells: Vec<String> = (1..4)
+                        .map(|g| {
+                            format!(
+                                "{} / {}",
+                                f(res.ratio(li, si, b, mi, 1, g)),
+                                f(res.ratio(li, si, b, mi, 2, g))
+                            )
+                        })
+                        .collect();
+                    let _ = writeln!(
+                        s,
+                        "| {light} | {mis} | {baseline} | {} |",
+                        cells.join(" | ")
+                    );
+                }
+            }
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\nShare of shading points where the hybrid took Basu–Owen (image, box, lit ground, penumbra pixels):\n"
+    );
+    for (li, light) in res.lights.iter().enumerate() {
+        for (b, baseline) in BASELINES.iter().enumerate() {
+            let p: Vec<String> = res.hybrid_share[li][b]
+                .iter()
+                .map(|v| format!("{:.0}%", 100.0 * v))
+                .collect();
+            let _ = writeln!(s, "- {light}, {baseline}: {}", p.join(", "));
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\nWall time: reference {:.1} s, renders {:.1} s.",
+        res.reference_seconds,
+        res.seconds - res.reference_seconds
+    );
+    s
+}
+
+/// The report page's section: per light, the render at the image spp shown large
+/// (nearest-neighbour upscaled) with switches for baseline, MIS and method, its signed
+/// error with the colour scale, then the tables and the geometry map.
+pub fn html(res: &Results, image_spp: usize, tables_md: &str) -> String {
+    let mut s = String::from("<h2>The seed's experiment under the seed's conditions</h2>\n");
+    let _ = writeln!(
+        s,
+        "<p>{} spp, box pixel filter, repetition 1 of {}. Switch the sampler's baseline, MIS and the light-sampling method; the error image (signed, blue below and red above the exact box-filtered reference) shares its scale across methods.</p>",
+        image_spp, res.reps
+    );
+    let (w2, h2) = (res.width * 5, res.height * 5);
+    for (li, light) in res.lights.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "<h3>{light} light</h3>\n<form id=\"f-{light}\" onchange=\"seedShow('{light}')\">"
+        );
+        for (name, options) in [
+            ("baseline", &BASELINES[..]),
+            ("mis", &MIS[..]),
+            ("method", &METHODS[..]),
+        ] {
+            let _ = write!(
+                s,
+                "<fieldset style=\"display:inline\"><legend>{name}</legend>"
+            );
+            for (k, o) in options.iter().enumerate() {
+                let checked = if (name == "mis" && *o == "on") || (name != "mis" && k == 0) {
+                    " checked"
+                } else {
+                    ""
+                };
+                let _ = write!(
+                    s,
+                    "<label><input type=\"radio\" name=\"{name}\" value=\"{o}\"{checked}>{o}</label> "
+                );
+            }
+            s.push_str("</fieldset>\n");
+        }
+        let _ = writeln!(
+            s,
+            "<label><input type=\"checkbox\" name=\"reference\">show the exact reference</label></form>"
+        );
+        let _ = writeln!(
+            s,
+            "<figure><img id=\"img-{light}\" src=\"seed_{light}_pbrt-style_mis-on_traditional.png\" width=\"{w2}\" height=\"{h2}\"><figcaption id=\"cap-{light}\"></figcaption></figure>\n<figure><img id=\"err-{light}\" src=\"seed_{light}_pbrt-style_mis-on_traditional_error.png\" width=\"{w2}\" height=\"{h2}\"><figcaption>signed error, scale <span id=\"scale-{light}\"></span></figcaption></figure>"
+        );
+        let _ = writeln!(
+            s,
+            "<svg width=\"300\" height=\"30\"><defs><linearGradient id=\"g-{light}\"><stop offset=\"0\" stop-color=\"#0000ff\"/><stop offset=\"0.5\" stop-color=\"#ffffff\"/><stop offset=\"1\" stop-color=\"#ff0000\"/></linearGradient></defs><rect width=\"300\" height=\"14\" fill=\"url(#g-{light})\" stroke=\"#888\"/><text x=\"0\" y=\"28\" font-size=\"11\">−{a:.2e}</text><text x=\"150\" y=\"28\" font-size=\"11\" text-anchor=\"middle\">0</text><text x=\"300\" y=\"28\" font-size=\"11\" text-anchor=\"end\">+{a:.2e} (pbrt-style) / ±{b:.2e} (fresh)</text></svg>",
+            a = res.error_scale[li][0],
+            b = res.error_scale[li][1]
+        );
+        let _ = writeln!(
+            s,
+            "<script>seedScales['{light}'] = {{'pbrt-style': '{:.2e}', 'fresh': '{:.2e}'}}; seedShow('{light}');</script>",
+            res.error_scale[li][0], res.error_scale[li][1]
+        );
+    }
+    s.push_str("<h3>Tables</h3>\n<pre>");
+    s.push_str(&tables_md.replace('&', "&amp;").replace('<', "&lt;"));
+    s.push_str(
+        "</pre>\n<h3>Where Basu–Owen wins: the geometry map</h3>\n<img src=\"geometry_map.svg\">\n",
+    );
+    s
+}
+
+/// The page's script for [`html`]'s switches (before the sections that call it).
+pub const HTML_SCRIPT: &str = r#"<script>
+const seedScales = {};
+function seedShow(light) {
+  const f = document.getElementById('f-' + light);
+  const v = n => f.querySelector('input[name="' + n + '"]:checked').value;
+  const stem = 'seed_' + light + '_' + v('baseline') + '_mis-' + v('mis') + '_' + v('method');
+  const ref = f.querySelector('input[name="reference"]').checked;
+  document.getElementById('img-' + light).src = ref ? 'seed_' + light + '_reference.png' : stem + '.png';
+  document.getElementById('cap-' + light).textContent = ref ? 'exact reference (box-filtered)' : v('method') + ', ' + v('baseline') + ', MIS ' + v('mis');
+  document.getElementById('err-' + light).src = stem + '_error.png';
+  const s = document.getElementById('scale-' + light);
+  if (seedScales[light]) s.textContent = '±' + seedScales[light][v('baseline')];
+}
+</script>
+"#;
