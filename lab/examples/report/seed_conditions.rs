@@ -76,6 +76,13 @@ pub struct Results {
     /// Per light, baseline and region: the fraction of shading points where the hybrid
     /// chose Basu–Owen.
     pub hybrid_share: Vec<[[f64; 4]; 2]>,
+    /// `bias[light][baseline][mis][rep]`: the traditional map's mean signed error over
+    /// the image at the largest spp (0 within its standard error if unbiased).
+    pub bias: Vec<[[Vec<f64>; 2]; 2]>,
+    /// The mean image radiance of the reference, and its own mean squared error
+    /// (against a finer rule), per light.
+    pub mean_reference: Vec<f64>,
+    pub reference_error: Vec<f64>,
     /// The error images' colour scale (±), per light and baseline.
     pub error_scale: Vec<[f64; 2]>,
     pub reference_seconds: f64,
@@ -125,10 +132,21 @@ impl Results {
 }
 
 /// The box-filtered exact reference of every pixel and the region of its centre.
-fn references(scene: &Scene, w: usize, h: usize, threads: usize) -> Vec<Vec<(f64, usize)>> {
-    let gl = gauss_legendre(4);
+/// With `(gl, grid) = (4, 48)` the reference; with finer rules, its check. Only every
+/// `stride`-th pixel is computed (the others are 0).
+fn references(
+    scene: &Scene,
+    (w, h): (usize, usize),
+    (gl_n, grid_n): (usize, usize),
+    stride: usize,
+    threads: usize,
+) -> Vec<Vec<(f64, usize)>> {
+    let gl = gauss_legendre(gl_n);
     let pb = progress::bar((w * h) as u64, "seed conditions: reference");
     let per_pixel = progress::par_map(w * h, threads, &pb, |i| {
+        if i % stride != 0 {
+            return vec![(0.0, usize::MAX); scene.lights.len()];
+        }
         let (px, py) = ((i % w) as f64, (i / w) as f64);
         let surface = |fx: f64, fy: f64| {
             render::primary(scene, w, h, px + fx, py + fy).map(|hit| {
@@ -157,7 +175,7 @@ fn references(scene: &Scene, w: usize, h: usize, threads: usize) -> Vec<Vec<(f64
                         .map(|(x, y, wt)| wt * radiance(x, y))
                         .sum()
                 } else {
-                    let n = 48;
+                    let n = grid_n;
                     let step = 1.0 / n as f64;
                     (0..n * n)
                         .map(|k| {
@@ -294,6 +312,8 @@ struct JobOut {
     /// Shading points where the hybrid chose Basu–Owen, and all of them, per light and
     /// region of the pixel (as `se`).
     chose_bo: Vec<[[u64; 2]; 4]>,
+    /// `signed[light][mis]`: the traditional map's error summed over pixels (bias check).
+    signed: Vec<[f64; 2]>,
     /// `images[light][mis][method]`, only for the image spp's first repetition.
     images: Vec<[[Vec<f64>; 3]; 2]>,
 }
@@ -302,8 +322,24 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
     let started = Instant::now();
     let scene = render::scene();
     let (w, h) = (cfg.width, cfg.height);
-    let refs = references(&scene, w, h, cfg.threads);
+    let refs = references(&scene, (w, h), (4, 48), 1, cfg.threads);
     let reference_seconds = started.elapsed().as_secs_f64();
+    // The reference's own error: every 7th pixel again with 8 x 8 Gauss–Legendre and a
+    // 96 x 96 grid; the mean squared difference, per light.
+    let finer = references(&scene, (w, h), (8, 96), 7, cfg.threads);
+    let reference_error: Vec<f64> = refs
+        .iter()
+        .zip(&finer)
+        .map(|(a, b)| {
+            let d: Vec<f64> = a
+                .iter()
+                .zip(b)
+                .step_by(7)
+                .map(|(x, y)| (x.0 - y.0).powi(2))
+                .collect();
+            d.iter().sum::<f64>() / d.len().max(1) as f64
+        })
+        .collect();
     let max_spp = *cfg.spps.iter().max().expect("at least one spp");
     let lights: Vec<(V3, f64, Triangle)> = scene
         .lights
@@ -348,6 +384,7 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
         let mut o = JobOut {
             se: vec![[[[0.0; 4]; 3]; 2]; nl],
             chose_bo: vec![[[0; 2]; 4]; nl],
+            signed: vec![[0.0; 2]; nl],
             images: (0..nl)
                 .map(|_| {
                     std::array::from_fn(|_| {
@@ -446,6 +483,9 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
                 for mis in 0..2 {
                     for m in 0..3 {
                         let v = est[li][mis][m] / n as f64;
+                        if m == 0 {
+                            o.signed[li][mis] += v - reference;
+                        }
                         let err = (v - reference) * (v - reference);
                         let slot = &mut o.se[li][mis][m];
                         slot[0] += err;
@@ -482,6 +522,14 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
         mse: vec![vec![0.0; cfg.reps]; nl * cfg.spps.len() * 2 * 2 * 3 * 4],
         hybrid_share: vec![[[0.0; 4]; 2]; nl],
         error_scale: vec![[0.0; 2]; nl],
+        bias: (0..nl)
+            .map(|_| std::array::from_fn(|_| std::array::from_fn(|_| vec![0.0; cfg.reps])))
+            .collect(),
+        mean_reference: refs
+            .iter()
+            .map(|r| r.iter().map(|p| p.0).sum::<f64>() / (w * h) as f64)
+            .collect(),
+        reference_error,
         reference_seconds,
         seconds,
     };
@@ -494,6 +542,11 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
                         let idx = res.index(li, si, baseline, mis, m, g);
                         res.mse[idx][rep] = o.se[li][mis][m][g] / counts[li][g].max(1) as f64;
                     }
+                }
+            }
+            if si + 1 == cfg.spps.len() {
+                for mis in 0..2 {
+                    res.bias[li][baseline][mis][rep] = o.signed[li][mis] / (w * h) as f64;
                 }
             }
             for g in 0..4 {
@@ -708,6 +761,43 @@ pub fn markdown(res: &Results) -> String {
             let _ = writeln!(s, "- {light}, {baseline}: {}", p.join(", "));
         }
     }
+    let last = res.spps.len() - 1;
+    let _ = writeln!(
+        s,
+        "\nSelf-checks, per light: the traditional map's mean signed error over the image at {} spp (bias; 0 within its standard error over repetitions if the estimators and the reference agree), against the mean radiance; and the reference's own mean squared error against a finer rule (every 7th pixel) next to the smallest MSE above.\n",
+        res.spps[last]
+    );
+    for (li, light) in res.lights.iter().enumerate() {
+        let mut parts = Vec::new();
+        for (b, baseline) in BASELINES.iter().enumerate() {
+            for (mi, mis) in MIS.iter().enumerate() {
+                let v = &res.bias[li][b][mi];
+                let m = v.len() as f64;
+                let mean = v.iter().sum::<f64>() / m;
+                let se = if v.len() > 1 {
+                    (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (m - 1.0) / m).sqrt()
+                } else {
+                    f64::NAN
+                };
+                parts.push(format!("{baseline} MIS {mis}: {mean:.2e} ± {se:.2e}"));
+            }
+        }
+        let smallest = (0..2)
+            .flat_map(|b| (0..2).flat_map(move |mi| (0..3).map(move |m| (b, mi, m))))
+            .map(|(b, mi, m)| {
+                let v = &res.mse[res.index(li, last, b, mi, m, 0)];
+                v.iter().sum::<f64>() / v.len() as f64
+            })
+            .fold(f64::INFINITY, f64::min);
+        let _ = writeln!(
+            s,
+            "- {light}: bias {} (mean radiance {:.3e}); reference MSE {:.1e} vs smallest MSE {:.1e}",
+            parts.join(", "),
+            res.mean_reference[li],
+            res.reference_error[li],
+            smallest
+        );
+    }
     let _ = writeln!(
         s,
         "\nWall time: reference {:.1} s, renders {:.1} s.",
@@ -765,7 +855,7 @@ pub fn html(res: &Results, image_spp: usize, tables_md: &str) -> String {
         );
         let _ = writeln!(
             s,
-            "<svg width=\"300\" height=\"30\"><defs><linearGradient id=\"g-{light}\"><stop offset=\"0\" stop-color=\"#0000ff\"/><stop offset=\"0.5\" stop-color=\"#ffffff\"/><stop offset=\"1\" stop-color=\"#ff0000\"/></linearGradient></defs><rect width=\"300\" height=\"14\" fill=\"url(#g-{light})\" stroke=\"#888\"/><text x=\"0\" y=\"28\" font-size=\"11\">−{a:.2e}</text><text x=\"150\" y=\"28\" font-size=\"11\" text-anchor=\"middle\">0</text><text x=\"300\" y=\"28\" font-size=\"11\" text-anchor=\"end\">+{a:.2e} (pbrt-style) / ±{b:.2e} (fresh)</text></svg>",
+            "<svg width=\"320\" height=\"44\"><defs><linearGradient id=\"g-{light}\"><stop offset=\"0\" stop-color=\"#0000ff\"/><stop offset=\"0.5\" stop-color=\"#ffffff\"/><stop offset=\"1\" stop-color=\"#ff0000\"/></linearGradient></defs><rect x=\"10\" width=\"300\" height=\"14\" fill=\"url(#g-{light})\" stroke=\"#888\"/><text x=\"10\" y=\"28\" font-size=\"11\">−s</text><text x=\"160\" y=\"28\" font-size=\"11\" text-anchor=\"middle\">0</text><text x=\"310\" y=\"28\" font-size=\"11\" text-anchor=\"end\">+s</text><text x=\"10\" y=\"42\" font-size=\"11\">s = {a:.2e} (pbrt-style), {b:.2e} (fresh)</text></svg>",
             a = res.error_scale[li][0],
             b = res.error_scale[li][1]
         );

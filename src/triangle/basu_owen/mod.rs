@@ -24,6 +24,11 @@
 //! Feed it base-4 van der Corput points (or a base-4 scramble of them): then `4^k`
 //! consecutive samples put exactly one point in each level-`k` cell.
 //!
+//! **When it pays:** under the seed's conditions (pbrt-v4-style shifted shared pmj02bn,
+//! 16 spp, MIS) it has 2.02 ± 0.08× less MSE than the square-root map in the report's
+//! scene, and 1.01 ± 0.03× against a fresh pmj02bn net per pixel;
+//! [`light_choice`](crate::light_choice) decides per shading point (`docs/report.md`).
+//!
 //! # Example
 //!
 //! ```
