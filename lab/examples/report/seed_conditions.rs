@@ -579,6 +579,22 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
             exposure(&reference),
         )?;
     }
+    // A wrong MIS weight or pdf shows as a bias of several percent; sampling noise at
+    // the largest spp is below 0.1% of the mean radiance even in the quick run.
+    for (li, light) in res.lights.iter().enumerate() {
+        for b in 0..2 {
+            for mis in 0..2 {
+                let v = &res.bias[li][b][mis];
+                let bias = v.iter().sum::<f64>() / v.len() as f64;
+                if bias.abs() > 0.01 * res.mean_reference[li] {
+                    return Err(std::io::Error::other(format!(
+                        "seed conditions: {light} light, {} MIS {}: mean error {bias:.3e} is over 1% of the mean radiance {:.3e}",
+                        BASELINES[b], MIS[mis], res.mean_reference[li]
+                    )));
+                }
+            }
+        }
+    }
     Ok(res)
 }
 
