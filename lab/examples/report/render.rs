@@ -505,13 +505,24 @@ pub fn write_png(
         .iter()
         .map(|&v| ((v * exposure).clamp(0.0, 1.0).powf(1.0 / 2.2) * 255.0 + 0.5) as u8)
         .collect();
+    encode_png(path, w, h, png::ColorType::Grayscale, &data)
+}
+
+/// 8-bit pixels (`color`'s channels, row by row) to a PNG file.
+pub fn encode_png(
+    path: &Path,
+    w: usize,
+    h: usize,
+    color: png::ColorType,
+    data: &[u8],
+) -> std::io::Result<()> {
     let file = std::io::BufWriter::new(std::fs::File::create(path)?);
     let mut enc = png::Encoder::new(file, w as u32, h as u32);
-    enc.set_color(png::ColorType::Grayscale);
+    enc.set_color(color);
     enc.set_depth(png::BitDepth::Eight);
     let mut writer = enc.write_header().map_err(std::io::Error::other)?;
     writer
-        .write_image_data(&data)
+        .write_image_data(data)
         .map_err(std::io::Error::other)?;
     writer.finish().map_err(std::io::Error::other)
 }

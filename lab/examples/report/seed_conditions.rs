@@ -669,15 +669,7 @@ fn write_signed_png(
             }
         })
         .collect();
-    let file = std::io::BufWriter::new(std::fs::File::create(path)?);
-    let mut enc = png::Encoder::new(file, w as u32, h as u32);
-    enc.set_color(png::ColorType::Rgb);
-    enc.set_depth(png::BitDepth::Eight);
-    let mut writer = enc.write_header().map_err(std::io::Error::other)?;
-    writer
-        .write_image_data(&data)
-        .map_err(std::io::Error::other)?;
-    writer.finish().map_err(std::io::Error::other)
+    render::encode_png(path, w, h, png::ColorType::Rgb, &data)
 }
 
 /// `light,spp,baseline,mis,region,ratio,ratio_stderr`: Basu–Owen rows under both
