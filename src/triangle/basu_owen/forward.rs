@@ -116,7 +116,7 @@ forward_map!(
     0x5555_5555_u64
 );
 
-/// Samples per block of [`sample_blocked`]: its three passes keep their `u16` lanes in
+/// Samples per block of [`sample_blocked`]: its passes keep their `u16` lanes in
 /// stack arrays of this length (3 · 128 bytes), small enough to stay in L1.
 const BLOCK: usize = 64;
 
@@ -141,10 +141,11 @@ const BLOCK: usize = 64;
 ///
 /// With `m = -p` (`0` or `0xFFFF`) the low halves are `0x5555 ^ (m & 0xFFFE)` and
 /// `0x5556 ^ (m & 0xFFFC)`. The scan and the combination need only 16-bit lanes, twice
-/// as many per vector register as `sample`'s 32-bit words; the unzip (32-bit input) and
-/// the interleaved `Barycentric` stores stay 32-bit. Three passes over a block, each a
-/// plain loop over arrays of one lane width, let the compiler vectorize each at its own
-/// width (one fused loop would run at the 32-bit width throughout).
+/// as many per vector register as `sample`'s 32-bit words, and so does most of the
+/// unzip ([`unzip_halves`]); only the split of the 32-bit input into halves and the
+/// interleaved `Barycentric` stores stay 32-bit. Four passes over a block, each a plain
+/// loop over arrays of one lane width, let the compiler vectorize each at its own width
+/// (a loop that reads `u32` runs at the 32-bit width throughout).
 pub(super) fn sample_blocked(samples: &[u32], out: &mut [Barycentric]) {
     blocked(
         samples,
@@ -162,13 +163,41 @@ pub(super) fn sample_blocked(samples: &[u32], out: &mut [Barycentric]) {
     );
 }
 
+/// [`unzip_u32`] of the word `hi·2^16 + lo` in 16-bit lanes: `(H, L)`, its high and
+/// low halves (the odd bits of the word, and the even bits, in order).
+///
+/// Invariant: the first three delta swaps of `unzip_u32` (shifts 1, 2, 4, masks
+/// `0x2222…`, `0x0C0C…`, `0x00F0…`) never move a bit across a 16-bit boundary, so they
+/// are the same swaps on each half: afterwards each half holds its own even bits in its
+/// low byte and its odd bits in its high byte. The last swap (shift 8, mask `0xFF00`)
+/// only exchanges the lower half's high byte with the upper half's low byte, so `L` is
+/// the two low bytes (the lower half's first) and `H` the two high bytes. Checked equal
+/// to `unzip_u32` by test (and the blocked slice on every `u32`).
+#[inline(always)]
+pub(super) const fn unzip_halves(hi: u16, lo: u16) -> (u16, u16) {
+    let (a, b) = (unzip_u16_bytes(lo), unzip_u16_bytes(hi));
+    ((a >> 8) | (b & 0xFF00), (a & 0x00FF) | (b << 8))
+}
+
+/// The delta swaps of `unzip_u32` that stay within 16 bits: even bits of `x` to its low
+/// byte, odd bits to its high byte, in order.
+#[inline(always)]
+const fn unzip_u16_bytes(mut x: u16) -> u16 {
+    let mut t = (x ^ (x >> 1)) & 0x2222;
+    x ^= t ^ (t << 1);
+    t = (x ^ (x >> 2)) & 0x0C0C;
+    x ^= t ^ (t << 2);
+    t = (x ^ (x >> 4)) & 0x00F0;
+    x ^ t ^ (t << 4)
+}
+
 /// The high half of `b2` from those of `b0`, `b1` and `m = -p` (the derivation above).
 #[inline(always)]
 pub(super) const fn high_b2(a: u16, b: u16, m: u16) -> u16 {
     (!a.wrapping_add(b)).wrapping_add(m)
 }
 
-/// The three passes of [`sample_blocked`] over `input` converted by `to_u32`, with
+/// The four passes of [`sample_blocked`] over `input` converted by `to_u32`, with
 /// `emit(hi0, hi1, m)` producing each output from the high halves of `b0`, `b1` and
 /// `m = -p` (`0` or `0xFFFF`). `out.len()` must equal `input.len()`.
 #[inline(always)]
@@ -184,13 +213,17 @@ pub(super) fn blocked<I: Copy, O>(
     let mut lo = [0u16; BLOCK];
     let mut m = [0u16; BLOCK];
     for (block, out) in input.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
-        // Pass 1 (32-bit lanes): the unzip, split into halves.
+        // Pass 1 (32-bit lanes): the complemented sample, split into halves.
         for ((h, l), &u) in hi.iter_mut().zip(lo.iter_mut()).zip(block) {
-            let v = unzip_u32(!to_u32(u));
-            *h = (v >> 16) as u16;
-            *l = v as u16;
+            let w = !to_u32(u);
+            *h = (w >> 16) as u16;
+            *l = w as u16;
         }
-        // Pass 2 (16-bit lanes): the scan and the high halves of b0 and b1, in place;
+        // Pass 2 (16-bit lanes): the unzip, in place: `hi`, `lo` become `H`, `L`.
+        for (h, l) in hi.iter_mut().zip(lo.iter_mut()) {
+            (*h, *l) = unzip_halves(*h, *l);
+        }
+        // Pass 3 (16-bit lanes): the scan and the high halves of b0 and b1, in place;
         // `m` is -p.
         for ((h, l), m) in hi.iter_mut().zip(lo.iter_mut()).zip(m.iter_mut()) {
             let (hh, ll) = (*h, *l);
@@ -204,9 +237,34 @@ pub(super) fn blocked<I: Copy, O>(
             *l = ll.wrapping_sub((ll << 1) & s).wrapping_add(mm);
             *m = mm;
         }
-        // Pass 3 (32-bit lanes): the outputs.
+        // Pass 4 (32-bit lanes): the outputs.
         for (((o, &a), &b), &mm) in out.iter_mut().zip(&hi).zip(&lo).zip(&m) {
             *o = emit(a, b, mm);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unzip_halves_is_unzip_u32() {
+        let stride = if cfg!(miri) { (1 << 20) + 7 } else { 257 };
+        for x in (0..=u32::MAX).step_by(stride).chain([0, 1, 2, u32::MAX, 0x8000_0000]) {
+            let v = unzip_u32(x);
+            assert_eq!(
+                unzip_halves((x >> 16) as u16, x as u16),
+                ((v >> 16) as u16, v as u16),
+                "x = {x:#x}"
+            );
+        }
+        for i in 0..32 {
+            let v = unzip_u32(1 << i);
+            assert_eq!(
+                unzip_halves((1u32 << i >> 16) as u16, (1u32 << i) as u16),
+                ((v >> 16) as u16, v as u16)
+            );
         }
     }
 }
