@@ -44,9 +44,15 @@ pub(crate) const F32_BELOW_ONE: f32 = 1.0 - f32::EPSILON / 2.0;
 pub(crate) fn clamp_unit_f32(u: f32) -> f32 {
     // Two selects, which vectorize (`u > 0.0` is false for NaN and for both zeros); the
     // same cases as `if u.is_nan() || u <= 0.0 { 0.0 } else if u < 1.0 { u } else { .. }`,
-    // whose `||` kept the loops of the f32 maps scalar.
+    // whose `||` kept the loops of the f32 maps scalar. Each select has the shape
+    // `if a OP b { a } else { b }`, which x86 does in one instruction (`maxps`, `minps`:
+    // they return the second operand when the comparison is false, so NaN and -0.0 give
+    // +0.0 here exactly as the select does). The second compares with F32_BELOW_ONE
+    // rather than 1.0: `positive` is never NaN, and `positive < 1` and
+    // `positive < F32_BELOW_ONE` differ only at `positive == F32_BELOW_ONE`, which both
+    // forms return (checked against the `< 1.0` form on every f32 by test).
     let positive = if u > 0.0 { u } else { 0.0 };
-    if positive < 1.0 {
+    if positive < F32_BELOW_ONE {
         positive
     } else {
         F32_BELOW_ONE
@@ -93,6 +99,25 @@ mod tests {
         assert_eq!(sample_from_f64(1.0 - f64::EPSILON / 2.0), u64::MAX - 2047);
         assert_eq!(sample_from_f64(1.0), u64::MAX);
         assert_eq!(sample_from_f64(f64::INFINITY), u64::MAX);
+    }
+
+    #[test]
+    fn clamp_unit_f32_is_the_plain_clamp_on_every_f32() {
+        // The plain form the min/max-shaped selects replace (see clamp_unit_f32).
+        fn plain(u: f32) -> f32 {
+            if u.is_nan() || u <= 0.0 {
+                0.0
+            } else if u < 1.0 {
+                u
+            } else {
+                F32_BELOW_ONE
+            }
+        }
+        let stride = if cfg!(miri) { (1 << 22) + 1 } else { 1 };
+        for bits in (0..=u32::MAX).step_by(stride) {
+            let u = f32::from_bits(bits);
+            assert_eq!(clamp_unit_f32(u).to_bits(), plain(u).to_bits(), "{bits:#x}");
+        }
     }
 
     #[test]

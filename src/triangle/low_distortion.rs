@@ -103,13 +103,15 @@ pub const fn pdf(_b: Barycentric) -> f32 {
 #[must_use]
 pub fn sample_f32(u: [f32; 2]) -> [f32; 3] {
     let [u0, u1] = u.map(clamp_unit_f32);
-    let (b0, b1) = if u0 < u1 {
-        let b0 = u0 / 2.0;
-        (b0, u1 - b0)
-    } else {
-        let b1 = u1 / 2.0;
-        (u0 - b1, b1)
-    };
+    // pbrt-v4's `if u0 < u1 { b0 = u0/2, b1 = u1 - b0 } else { b1 = u1/2, b0 = u0 - b1 }`
+    // with one halving and one subtraction on selected operands (the same operations on
+    // the same values, so the same bits; checked against the two-branch form by test):
+    // selects of the inputs and of the outputs vectorize where the two branches did not.
+    let above = u0 < u1;
+    let (halved, other) = if above { (u0, u1) } else { (u1, u0) };
+    let half = halved / 2.0;
+    let rest = other - half;
+    let (b0, b1) = if above { (half, rest) } else { (rest, half) };
     [b0, b1, 1.0 - b0 - b1]
 }
 
@@ -163,6 +165,38 @@ mod tests {
         let edge = Barycentric::from_bits(1 << 31, 1 << 31, 0).unwrap();
         assert_eq!(invert(edge), [u32::MAX, u32::MAX]);
         assert_eq!(pdf(edge), 2.0);
+    }
+
+    #[test]
+    fn f32_form_equals_pbrt_v4s_two_branches() {
+        fn two_branches(u: [f32; 2]) -> [f32; 3] {
+            let [u0, u1] = u.map(clamp_unit_f32);
+            let (b0, b1) = if u0 < u1 {
+                let b0 = u0 / 2.0;
+                (b0, u1 - b0)
+            } else {
+                let b1 = u1 / 2.0;
+                (u0 - b1, b1)
+            };
+            [b0, b1, 1.0 - b0 - b1]
+        }
+        let stride = if cfg!(miri) { (1 << 26) + 1 } else { 4_093 };
+        let odd = [0, 1, 0x0080_0000, 0x3f7f_ffff, 0x3f80_0000, 0x7fc0_0000, 0x8000_0000];
+        for a in (0..=u32::MAX).step_by(stride).chain(odd) {
+            for b in [a, a ^ 1, a.rotate_left(7), !a, a.wrapping_add(0x0040_0000)]
+                .into_iter()
+                .chain(odd)
+            {
+                let u = [f32::from_bits(a), f32::from_bits(b)];
+                for u in [u, [u[1], u[0]]] {
+                    assert_eq!(
+                        sample_f32(u).map(f32::to_bits),
+                        two_branches(u).map(f32::to_bits),
+                        "{a:#x} {b:#x}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]
