@@ -181,7 +181,15 @@ mod tests {
             [b0, b1, 1.0 - b0 - b1]
         }
         let stride = if cfg!(miri) { (1 << 26) + 1 } else { 4_093 };
-        let odd = [0, 1, 0x0080_0000, 0x3f7f_ffff, 0x3f80_0000, 0x7fc0_0000, 0x8000_0000];
+        let odd = [
+            0,
+            1,
+            0x0080_0000,
+            0x3f7f_ffff,
+            0x3f80_0000,
+            0x7fc0_0000,
+            0x8000_0000,
+        ];
         for a in (0..=u32::MAX).step_by(stride).chain(odd) {
             for b in [a, a ^ 1, a.rotate_left(7), !a, a.wrapping_add(0x0040_0000)]
                 .into_iter()

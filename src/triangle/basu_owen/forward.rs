@@ -251,7 +251,10 @@ mod tests {
     #[test]
     fn unzip_halves_is_unzip_u32() {
         let stride = if cfg!(miri) { (1 << 20) + 7 } else { 257 };
-        for x in (0..=u32::MAX).step_by(stride).chain([0, 1, 2, u32::MAX, 0x8000_0000]) {
+        for x in (0..=u32::MAX)
+            .step_by(stride)
+            .chain([0, 1, 2, u32::MAX, 0x8000_0000])
+        {
             let v = unzip_u32(x);
             assert_eq!(
                 unzip_halves((x >> 16) as u16, x as u16),
