@@ -64,9 +64,9 @@ pub const fn pdf(_b: Barycentric) -> f32 {
 
 /// [`sample`] over a slice: `out[i] = sample(samples[i])`.
 ///
-/// Bit-identical to `sample` element by element, but computed in blocks with the scan
-/// in 16-bit lanes (twice the lanes per vector register; the derivation is in the
-/// `forward` source file), which is faster than the element-wise loop where the
+/// Bit-identical to `sample` element by element, but computed in blocks with the unzip
+/// and the scan in 16-bit lanes (twice the lanes per vector register; the derivation is
+/// in the `forward` source file), which is faster than the element-wise loop where the
 /// compiler vectorizes (checked equal to `sample` on every `u32`).
 ///
 /// # Errors
