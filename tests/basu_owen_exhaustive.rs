@@ -75,8 +75,8 @@ fn a_hundred_million_u64_round_trip_sum_to_one_and_stay_strictly_inside() {
 
 #[test]
 fn the_slice_form_equals_the_scalar_map_on_all_u32() {
-    // sample_slice computes in blocks with 16-bit lanes (forward.rs): the same bits as
-    // sample, on every input. Batches of 4,099 (not a multiple of the block) so that
+    // sample_slice and sample_slice_soa compute in blocks with 16-bit lanes
+    // (forward.rs): the same bits as sample, on every input. Batches of 4,099 (not a multiple of the block) so that
     // short last blocks are covered at every offset.
     // Under Miri, short batches: the interpreter runs about a thousand times slower.
     const BATCH: u64 = if cfg!(miri) { 131 } else { 4_099 };
@@ -89,6 +89,7 @@ fn the_slice_form_equals_the_scalar_map_on_all_u32() {
             s.spawn(move || {
                 let mut inputs = Vec::with_capacity(BATCH as usize);
                 let mut out = vec![basu_owen::sample(0); BATCH as usize];
+                let mut soa = [(); 3].map(|()| vec![0u32; BATCH as usize]);
                 let mut start = t * chunk;
                 let end = ((t + 1) * chunk).min(total);
                 while start < end {
@@ -97,8 +98,17 @@ fn the_slice_form_equals_the_scalar_map_on_all_u32() {
                     inputs.extend((start..start + n).map(|u| u as u32));
                     let out = &mut out[..n as usize];
                     basu_owen::sample_slice(&inputs, out).unwrap();
-                    for (&u, b) in inputs.iter().zip(out.iter()) {
-                        assert_eq!(*b, basu_owen::sample(u), "u = {u:#x}");
+                    let [s0, s1, s2] = &mut soa;
+                    let n = n as usize;
+                    basu_owen::sample_slice_soa(
+                        &inputs,
+                        [&mut s0[..n], &mut s1[..n], &mut s2[..n]],
+                    )
+                    .unwrap();
+                    for (i, (&u, b)) in inputs.iter().zip(out.iter()).enumerate() {
+                        let expected = basu_owen::sample(u);
+                        assert_eq!(*b, expected, "u = {u:#x}");
+                        assert_eq!([s0[i], s1[i], s2[i]], expected.to_bits(), "soa, u = {u:#x}");
                     }
                     start += step;
                 }

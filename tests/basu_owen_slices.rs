@@ -64,6 +64,15 @@ fn mismatched_lengths_are_refused_and_nothing_is_written() {
         })
     );
     assert_eq!(short, [0]);
+    let (mut x, mut y, mut z) = ([7u32; 2], [7u32; 3], [7u32; 2]);
+    assert_eq!(
+        basu_owen::sample_slice_soa(&[1, 2], [&mut x, &mut y, &mut z]),
+        Err(LengthMismatch {
+            input: 2,
+            output: 3
+        })
+    );
+    assert_eq!((x, y, z), ([7; 2], [7; 3], [7; 2]));
     let mut f = [[9.0f32; 3]; 0];
     assert_eq!(
         basu_owen::sample_f32_slice(&[0.5], &mut f),

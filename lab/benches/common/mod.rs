@@ -75,6 +75,8 @@ pub struct Outputs {
     pub f32x3: Vec<[f32; 3]>,
     pub u32s: Vec<u32>,
     pub u64s: Vec<u64>,
+    /// Structure-of-arrays coordinates (`basu_owen::sample_slice_soa`).
+    pub soa: [Vec<u32>; 3],
     /// Generated 2-D points (up to [`BIG`]).
     pub u32_pairs: Vec<[u32; 2]>,
     pub f32_pairs: Vec<[f32; 2]>,
@@ -93,6 +95,7 @@ impl Outputs {
             f32x3: vec![[0.0; 3]; N],
             u32s: vec![0; N],
             u64s: vec![0; N],
+            soa: [(); 3].map(|()| vec![0; N]),
             u32_pairs: vec![[0; 2]; BIG],
             f32_pairs: vec![[0.0; 2]; N],
             scratch: vec![0; pmj::scratch_words(BIG, Variant::Pmj02Bn)],
@@ -169,6 +172,11 @@ cases! {
         |i, o| scalar(&i.u32s, &mut o.bary, basu_owen::sample);
     basu_owen_sample_slice, "basu_owen::sample_slice", N,
         |i, o| basu_owen::sample_slice(&i.u32s, &mut o.bary).unwrap();
+    basu_owen_sample_slice_soa, "basu_owen::sample_slice_soa (three u32 arrays, no AoS interleave)", N,
+        |i, o| {
+            let [b0, b1, b2] = &mut o.soa;
+            basu_owen::sample_slice_soa(&i.u32s, [b0, b1, b2]).unwrap()
+        };
     basu_owen_sample_loop, "basu_owen::sample over a slice (plain loop: sample_slice before issue 14)", N,
         |i, o| slice_loop(&i.u32s, &mut o.bary, basu_owen::sample);
     basu_owen_sample_f32, "basu_owen::sample_f32 (scalar)", N,

@@ -165,6 +165,11 @@ fn exercise() {
         any(&[0.0f32; 8][..]),
         any(&mut f3[..]),
     ));
+    let (mut s0, mut s1, mut s2) = (any([0u32; 8]), any([0u32; 8]), any([0u32; 8]));
+    keep(basu_owen::sample_slice_soa(
+        any(&samples[..]),
+        [any(&mut s0[..]), any(&mut s1[..]), any(&mut s2[..])],
+    ));
     keep(basu_owen::invert_slice(
         any(&points[..]),
         any(&mut samples[..]),

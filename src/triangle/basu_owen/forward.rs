@@ -207,12 +207,61 @@ pub(super) fn blocked<I: Copy, O>(
     out: &mut [O],
     emit: impl Fn(u16, u16, u16) -> O,
 ) {
+    blocked_into(
+        input,
+        to_u32,
+        out.chunks_mut(BLOCK),
+        |out: &mut [O], hi, lo, m| {
+            for (((o, &a), &b), &mm) in out.iter_mut().zip(hi).zip(lo).zip(m) {
+                *o = emit(a, b, mm);
+            }
+        },
+    );
+}
+
+/// [`super::sample_slice_soa`]'s blocked form: the same passes as [`sample_blocked`] with the
+/// three coordinates stored to three slices (each `samples.len()` long; checked by the
+/// caller), which needs no interleaving shuffles.
+pub(super) fn sample_blocked_soa(samples: &[u32], out: [&mut [u32]; 3]) {
+    let [b0, b1, b2] = out;
+    let chunks = b0
+        .chunks_mut(BLOCK)
+        .zip(b1.chunks_mut(BLOCK))
+        .zip(b2.chunks_mut(BLOCK));
+    blocked_into(
+        samples,
+        |u| u,
+        chunks,
+        |((o0, o1), o2), hi, lo, m| {
+            let lanes = hi.iter().zip(lo).zip(m);
+            for (((x0, x1), x2), ((&a, &b), &mm)) in o0.iter_mut().zip(o1).zip(o2).zip(lanes) {
+                let low01 = u32::from(0x5555 ^ (mm & 0xFFFE));
+                let low2 = u32::from(0x5556 ^ (mm & 0xFFFC));
+                *x0 = (u32::from(a) << 16) | low01;
+                *x1 = (u32::from(b) << 16) | low01;
+                *x2 = (u32::from(high_b2(a, b, mm)) << 16) | low2;
+            }
+        },
+    );
+}
+
+/// Passes 1 to 3 of [`blocked`] on each block of `input`, then `emit_block(chunk, hi,
+/// lo, m)` with the block's output chunk (the next item of `out_chunks`, which yields
+/// one chunk per block of [`BLOCK`] inputs) and the lane arrays (only the first
+/// `block.len()` lanes are the block's).
+#[inline(always)]
+fn blocked_into<I: Copy, C>(
+    input: &[I],
+    to_u32: impl Fn(I) -> u32,
+    out_chunks: impl Iterator<Item = C>,
+    mut emit_block: impl FnMut(C, &[u16; BLOCK], &[u16; BLOCK], &[u16; BLOCK]),
+) {
     // Reused by every block (zeroed once); past the end of a short last block pass 2
     // works on stale lanes whose results are never read.
     let mut hi = [0u16; BLOCK];
     let mut lo = [0u16; BLOCK];
     let mut m = [0u16; BLOCK];
-    for (block, out) in input.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
+    for (block, out) in input.chunks(BLOCK).zip(out_chunks) {
         // Pass 1 (32-bit lanes): the complemented sample, split into halves.
         for ((h, l), &u) in hi.iter_mut().zip(lo.iter_mut()).zip(block) {
             let w = !to_u32(u);
@@ -238,9 +287,7 @@ pub(super) fn blocked<I: Copy, O>(
             *m = mm;
         }
         // Pass 4 (32-bit lanes): the outputs.
-        for (((o, &a), &b), &mm) in out.iter_mut().zip(&hi).zip(&lo).zip(&m) {
-            *o = emit(a, b, mm);
-        }
+        emit_block(out, &hi, &lo, &m);
     }
 }
 

@@ -15,6 +15,7 @@
 //! | [`sample_64_f64`] | `f64` → `[f64; 3]` | façade over the 64-bit map |
 //! | [`pdf`] | density | `2` w.r.t. area, uniform over the cells |
 //! | [`sample_slice`], [`sample_f32_slice`], [`invert_slice`], [`sample_64_slice`], [`invert_64_slice`] | slices | the scalar maps over slices |
+//! | [`sample_slice_soa`] | `u32` slice → three `u32` slices | [`sample_slice`] as structure of arrays |
 //!
 //! The closed forms are derived in the `forward` and `inverse` source files: in the
 //! forward map every coordinate is a signed sum of powers of two whose signs are the
@@ -79,6 +80,29 @@ pub fn sample_slice(samples: &[u32], out: &mut [Barycentric]) -> Result<(), Leng
         });
     }
     forward::sample_blocked(samples, out);
+    Ok(())
+}
+
+/// [`sample`] over a slice into three arrays (structure of arrays):
+/// `[out[0][i], out[1][i], out[2][i]] = sample(samples[i]).to_bits()`, the raw 0.32
+/// fixed-point `b0`, `b1`, `b2`.
+///
+/// The same blocked computation as [`sample_slice`] without interleaving the three
+/// coordinates into [`Barycentric`]s, which is the costliest part of that loop with
+/// vector instructions (checked equal to `sample` on every `u32`). For renderers that
+/// keep coordinates in separate arrays.
+///
+/// # Errors
+/// [`LengthMismatch`] when an output's length differs from the input's (`output` is the
+/// first such length); the outputs are then left untouched.
+pub fn sample_slice_soa(samples: &[u32], out: [&mut [u32]; 3]) -> Result<(), LengthMismatch> {
+    if let Some(o) = out.iter().find(|o| o.len() != samples.len()) {
+        return Err(LengthMismatch {
+            input: samples.len(),
+            output: o.len(),
+        });
+    }
+    forward::sample_blocked_soa(samples, out);
     Ok(())
 }
 
