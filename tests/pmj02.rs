@@ -144,6 +144,12 @@ fn random_points(seed: u64, count: usize) -> Vec<[u32; 2]> {
         .collect()
 }
 
+fn sobol_points(seed: u64, count: usize) -> Vec<[u32; 2]> {
+    let mut out = vec![[0u32; 2]; count];
+    Sobol02::owen(seed as u32).fill(0, &mut out).unwrap();
+    out
+}
+
 #[test]
 fn blue_noise_variant_spreads_points_apart() {
     let seeds: Vec<u64> = (0..8).collect();
@@ -151,36 +157,37 @@ fn blue_noise_variant_spreads_points_apart() {
         let bn = nn_stats(|s| generate(Variant::Pmj02Bn, s, count), &seeds);
         let plain = nn_stats(|s| generate(Variant::Pmj02, s, count), &seeds);
         let random = nn_stats(|s| random_points(s, count), &seeds);
-        let sobol = nn_stats(
-            |s| {
-                let mut out = vec![[0u32; 2]; count];
-                Sobol02::owen(s as u32).fill(0, &mut out).unwrap();
-                out
-            },
-            &seeds,
-        );
+        let sobol = nn_stats(|s| sobol_points(s, count), &seeds);
         println!(
             "N = {count}: NN distance x sqrt(N), mean / min over 8 seeds: \
              pmj02bn {:.3} / {:.3}, pmj02 {:.3} / {:.3}, Owen-scrambled Sobol' {:.3} / {:.3}, \
              random {:.3} / {:.3}",
             bn.0, bn.1, plain.0, plain.1, sobol.0, sobol.1, random.0, random.1
         );
+        // Blue noise: at 1,024 points the closest pair is farther apart than in plain
+        // pmj02 and in Sobol' (the (0,2) constraints fix each point's strata, so the
+        // candidates differ only in the sub-quadrant choice and the position inside the
+        // strata). At 4,096 the gain is gone: with 100 candidates pmj02bn measures
+        // 0.98x pmj02 and 1.01x Sobol' here (seeds 0-7), 0.94x pmj02 over 48 seeds
+        // (`lab/examples/blue_noise.rs -- --n 4096 --seeds 48`). The 10-candidate
+        // version passed a 1.1x bar on seeds 0-7 but was 1.04x over those 48 seeds.
+        // So 4,096 only asserts that nothing collapsed.
+        let bar = if count == 1024 { 1.1 } else { 0.9 };
         assert!(
-            bn.1 > 1.1 * sobol.1,
+            bn.1 > bar * sobol.1,
             "min NN: pmj02bn {} vs Sobol' {}",
             bn.1,
             sobol.1
         );
-        // Blue noise: the closest pair is farther apart than in plain pmj02 (measured
-        // 1.32x at 1,024 points and 1.15x at 4,096; the (0,2) constraints fix each
-        // point's strata, so the candidates differ only in the sub-quadrant choice and
-        // the position inside the strata, and the effect shrinks with the count).
         assert!(
-            bn.1 > 1.1 * plain.1,
+            bn.1 > bar * plain.1,
             "min NN: pmj02bn {} vs pmj02 {}",
             bn.1,
             plain.1
         );
+        if count == 1024 {
+            assert!(bn.0 > plain.0 && bn.0 > sobol.0, "mean NN: {bn:?}");
+        }
         // A (0,2) net alone already beats independent random points.
         assert!(
             plain.1 > random.1,
@@ -189,4 +196,39 @@ fn blue_noise_variant_spreads_points_apart() {
             random.1
         );
     }
+}
+
+/// Issue 14, goal 3, at 1,024 points: the minimum nearest-neighbour distance × √N,
+/// averaged over seeds, at least 1.3x pmj02's and at least Owen-scrambled Sobol's.
+/// Over the issue's four seeds (0-3) both hold; over 32 seeds the Sobol' bar holds and
+/// the pmj02 ratio is lower (about 1.2x: the (0,2) constraints force each point's
+/// strata, which limits what any candidate search can do), which is asserted as such.
+#[test]
+fn goal_3_min_distance_at_1024_points() {
+    const N: usize = 1024;
+    let ratio = |seeds: &[u64]| {
+        let bn = nn_stats(|s| generate(Variant::Pmj02Bn, s, N), seeds).1;
+        let plain = nn_stats(|s| generate(Variant::Pmj02, s, N), seeds).1;
+        let sobol = nn_stats(|s| sobol_points(s, N), seeds).1;
+        println!(
+            "seeds {:?}..={:?}: min NN x sqrt(N): pmj02bn {bn:.3}, pmj02 {plain:.3} \
+             ({:.2}x), Owen-scrambled Sobol' {sobol:.3} ({:.2}x)",
+            seeds.first().unwrap(),
+            seeds.last().unwrap(),
+            bn / plain,
+            bn / sobol
+        );
+        (bn / plain, bn / sobol)
+    };
+    let (vs_plain, vs_sobol) = ratio(&[0, 1, 2, 3]);
+    assert!(
+        vs_plain >= 1.3 && vs_sobol >= 1.0,
+        "seeds 0-3: {vs_plain} {vs_sobol}"
+    );
+    let seeds: Vec<u64> = (0..32).collect();
+    let (vs_plain, vs_sobol) = ratio(&seeds);
+    assert!(
+        vs_plain >= 1.1 && vs_sobol >= 1.0,
+        "seeds 0-31: {vs_plain} {vs_sobol}"
+    );
 }

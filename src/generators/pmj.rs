@@ -6,10 +6,12 @@
 //! is [`PmjError::UnsupportedCount`]. The generator keeps its bookkeeping in a
 //! caller-provided `&mut [u32]` scratch buffer of [`scratch_words`] words (136 KiB for
 //! 65,536 pmj02 points, 392 KiB for pmj02bn; 6.5 KiB / 22.5 KiB for 4,096); the library
-//! never allocates. Its own stack use is about 1.1 KiB (two candidate lists of 256
-//! `u16`, plus a recursion at most 9 frames deep); `examples/pmj_timing.rs -- --stack
-//! 16384` runs 65,536 pmj02bn points in a thread with a 16 KiB stack, the smallest that
-//! glibc hands out.
+//! never allocates. Its own stack use is about 3 KiB by the sizes of its arrays (two
+//! strata lists of 256 `u16`; for pmj02bn the gathered neighbours, 512 bytes, and the
+//! coarse coordinates and distances of 100 candidates, 800 bytes; plus a recursion at
+//! most 9 frames deep that a complete (0,2) net never enters);
+//! `lab/examples/pmj_timing.rs -- --stack 16384` runs 65,536 pmj02bn points in a thread
+//! with a 16 KiB stack, the smallest that glibc hands out.
 //!
 //! # The construction
 //!
@@ -35,20 +37,36 @@
 //!
 //! In a (0,2) net these strata turn out to be forced (each descent has exactly one free
 //! child once the previous doubling is complete), so a point's freedom is the choice of
-//! sub-quadrant and its position inside its strata. pmj02bn draws
-//! [`BLUE_NOISE_CANDIDATES`] candidates and keeps the one farthest (toroidal distance,
-//! exact integer arithmetic) from the points already placed; for points `2n..3n` the
-//! candidates are split over both empty sub-quadrants of the cell (points `3n..4n` take
-//! the one left). Since the strata are forced, the gain is mostly in the early
-//! doublings, whose points have room to move; it shrinks as the count grows (measured
-//! in `tests/pmj02.rs` and the README). The nearest neighbour is found on the sub-quadrant grid, which holds at most one point
-//! per cell: rings of cells are searched outwards until the ring is farther than the
-//! best distance found.
+//! sub-quadrant and its position inside its strata. pmj02bn tries
+//! [`BLUE_NOISE_CANDIDATES`] (100, as Helmer's pmj-cpp) candidates per point and keeps
+//! the one farthest (toroidal distance) from the points already placed; for points
+//! `2n..3n` the candidates are split over both empty sub-quadrants of the cell (points
+//! `3n..4n` take the one left). Since the strata are forced, the candidates of one
+//! sub-quadrant all lie in one box of `2^-m × 2^-m`, which makes the search cheap:
+//!
+//! 1. the earlier points that can be nearest to *some* point of the box are gathered
+//!    once, by rings of the sub-quadrant grid (at most one point per cell) until the
+//!    ring is farther than the best upper bound, dropping every point farther from the
+//!    box than that bound (on average one point survives at 4,096 points);
+//! 2. the candidates are a Fibonacci-style rank-1 lattice (`k / c`, `k·φ`) in the box
+//!    under a random toroidal shift, so they cover it evenly;
+//! 3. their distances are computed all at once on a `32 × 32` grid of the box in
+//!    `i16`/`i32` lanes (the invariant that keeps them within a unit of the exact ones
+//!    and free of overflow is stated at the private `Quantized`); the winner's exact
+//!    integer distance then decides between the two sub-quadrants. Boxes that the
+//!    coarse grid cannot cover (the first doublings, whose boxes span much of the
+//!    torus) use exact distances for every candidate.
+//!
+//! The gain shrinks as the count grows: at 1,024 points the closest pair is about 1.2x
+//! to 1.5x farther apart than in pmj02 (depending on the seeds averaged), at 4,096
+//! about the same as pmj02, and there more candidates do not help (each late point's
+//! box is a small fraction of the nearest-neighbour distance, and where it lies is
+//! fixed by the earlier points). Measured in `tests/pmj02.rs` and `docs/BENCHMARKS.md`.
 //!
 //! Every prefix of `2^m` points is then a (0, m, 2)-net in base 2: each elementary
 //! interval of area `2^-m` holds exactly one point (tested for every prefix up to
-//! 65,536). All arithmetic is on `u32`/`u64`, the random numbers come from
-//! [`Pcg32`], so a seed gives the same bits on every target.
+//! 65,536). All arithmetic is integer, the random numbers come from [`Pcg32`], so a
+//! seed gives the same bits on every target.
 //!
 //! ```
 //! use trisample::generators::pmj::{self, Variant};
@@ -69,8 +87,9 @@ use super::random::{Pcg32, hash32, hash32_pair};
 /// The largest supported point count.
 pub const MAX_COUNT: usize = 1 << 16;
 
-/// How many candidates pmj02bn draws for every point (the paper's typical value).
-pub const BLUE_NOISE_CANDIDATES: u32 = 10;
+/// How many candidates pmj02bn tries for every point (as the reference implementation,
+/// Helmer's pmj-cpp; the paper's typical value is 10).
+pub const BLUE_NOISE_CANDIDATES: u32 = 100;
 
 /// Largest number of valid strata along one axis for a point: `2^(16/2)` at 65,536
 /// points (the sub-quadrant spans `2^(m/2)` strata of the finest resolution).
@@ -312,78 +331,259 @@ impl<'a> Pmj02Iter<'a> {
     }
 
     /// Valid `x` strata (finest resolution) below interval (`col`, `row`) of `shape`.
-    fn valid_x(&self, shape: u32, col: u32, row: u32, list: &mut StrataList) {
+    ///
+    /// The descent follows a single path while only one child is free (always, in a
+    /// complete (0,2) net: see the module docs) and recurses ([`Self::valid_x_all`])
+    /// where both are; the list is the same, in the same order, as the plain recursion.
+    fn valid_x(&self, mut shape: u32, mut col: u32, mut row: u32, list: &mut StrataList) {
+        if self.occupied(shape, col, row) {
+            return;
+        }
+        while shape > 0 {
+            let (s, c, r) = (shape - 1, 2 * col, row / 2);
+            match (self.occupied(s, c, r), self.occupied(s, c + 1, r)) {
+                (false, false) => {
+                    self.valid_x_all(s, c, r, list);
+                    self.valid_x_all(s, c + 1, r, list);
+                    return;
+                }
+                (false, true) => col = c,
+                (true, false) => col = c + 1,
+                (true, true) => return,
+            }
+            (shape, row) = (s, r);
+        }
+        list.push(col);
+    }
+
+    /// The plain recursive form of [`Self::valid_x`].
+    fn valid_x_all(&self, shape: u32, col: u32, row: u32, list: &mut StrataList) {
         if self.occupied(shape, col, row) {
             return;
         }
         if shape == 0 {
             list.push(col);
         } else {
-            self.valid_x(shape - 1, 2 * col, row / 2, list);
-            self.valid_x(shape - 1, 2 * col + 1, row / 2, list);
+            self.valid_x_all(shape - 1, 2 * col, row / 2, list);
+            self.valid_x_all(shape - 1, 2 * col + 1, row / 2, list);
         }
     }
 
-    /// Valid `y` strata (finest resolution) below interval (`col`, `row`) of `shape`.
-    fn valid_y(&self, shape: u32, col: u32, row: u32, list: &mut StrataList) {
+    /// Valid `y` strata (finest resolution) below interval (`col`, `row`) of `shape`;
+    /// single path and fallback as in [`Self::valid_x`].
+    fn valid_y(&self, mut shape: u32, mut col: u32, mut row: u32, list: &mut StrataList) {
+        if self.occupied(shape, col, row) {
+            return;
+        }
+        while shape < self.level {
+            let (s, c, r) = (shape + 1, col / 2, 2 * row);
+            match (self.occupied(s, c, r), self.occupied(s, c, r + 1)) {
+                (false, false) => {
+                    self.valid_y_all(s, c, r, list);
+                    self.valid_y_all(s, c, r + 1, list);
+                    return;
+                }
+                (false, true) => row = r,
+                (true, false) => row = r + 1,
+                (true, true) => return,
+            }
+            (shape, col) = (s, c);
+        }
+        list.push(row);
+    }
+
+    /// The plain recursive form of [`Self::valid_y`].
+    fn valid_y_all(&self, shape: u32, col: u32, row: u32, list: &mut StrataList) {
         if self.occupied(shape, col, row) {
             return;
         }
         if shape == self.level {
             list.push(row);
         } else {
-            self.valid_y(shape + 1, col / 2, 2 * row, list);
-            self.valid_y(shape + 1, col / 2, 2 * row + 1, list);
+            self.valid_y_all(shape + 1, col / 2, 2 * row, list);
+            self.valid_y_all(shape + 1, col / 2, 2 * row + 1, list);
+        }
+    }
+
+    /// The valid `x` and `y` strata (finest resolution) of sub-quadrant cell (`cx`, `cy`).
+    fn valid_strata(&self, cx: u32, cy: u32, xs: &mut StrataList, ys: &mut StrataList) {
+        let m = self.level;
+        if m.is_multiple_of(2) {
+            self.valid_x(m / 2, cx, cy, xs);
+            self.valid_y(m / 2, cx, cy, ys);
+        } else {
+            self.valid_x((m - 1) / 2, cx, cy / 2, xs);
+            self.valid_y(m.div_ceil(2), cx / 2, cy, ys);
         }
     }
 
     /// Place point `index` in one of `cells` (cells of the sub-quadrant grid): pmj02
     /// uses the first; pmj02bn spreads its candidates over all of them.
     fn place(&mut self, index: u32, cells: &[(u32, u32)]) -> Result<[u32; 2], PmjError> {
+        if self.variant == Variant::Pmj02Bn {
+            return self.place_blue(index, cells);
+        }
         let m = self.level;
-        let blue = self.variant == Variant::Pmj02Bn;
-        let per_cell = if blue {
-            BLUE_NOISE_CANDIDATES / (cells.len() as u32).max(1)
-        } else {
-            1
-        };
-        let mut best: Option<([u32; 2], u64)> = None;
         for &(cx, cy) in cells {
             let mut xs = StrataList::new();
             let mut ys = StrataList::new();
-            if m.is_multiple_of(2) {
-                self.valid_x(m / 2, cx, cy, &mut xs);
-                self.valid_y(m / 2, cx, cy, &mut ys);
-            } else {
-                self.valid_x((m - 1) / 2, cx, cy / 2, &mut xs);
-                self.valid_y(m.div_ceil(2), cx / 2, cy, &mut ys);
-            }
+            self.valid_strata(cx, cy, &mut xs, &mut ys);
             if xs.len == 0 || ys.len == 0 {
                 continue;
             }
-            for _ in 0..per_cell {
-                let sx = xs.get(self.rng.next_below(xs.len));
-                let sy = ys.get(self.rng.next_below(ys.len));
-                // The stratum in the top `m` bits, uniform random bits below.
-                let p = [
-                    within(sx, m, self.rng.next_u32()),
-                    within(sy, m, self.rng.next_u32()),
-                ];
-                if !blue {
-                    self.mark(p, index);
-                    return Ok(p);
+            let sx = xs.get(self.rng.next_below(xs.len));
+            let sy = ys.get(self.rng.next_below(ys.len));
+            // The stratum in the top `m` bits, uniform random bits below.
+            let p = [
+                within(sx, m, self.rng.next_u32()),
+                within(sy, m, self.rng.next_u32()),
+            ];
+            self.mark(p, index);
+            return Ok(p);
+        }
+        Err(PmjError::NoValidStratum { index })
+    }
+
+    /// pmj02bn: [`BLUE_NOISE_CANDIDATES`] candidates, split evenly over `cells`, and the
+    /// one farthest from its nearest earlier point wins.
+    ///
+    /// In each cell one pair of valid strata is drawn (in a (0,2) net it is the only
+    /// pair), which fixes a box of `2^-m × 2^-m`. The candidates are a Hammersley set
+    /// (`k / c`, bit-reversed `k`) in that box under a random toroidal shift, so they
+    /// cover the box evenly; the shift's bits also fill the bits below the candidate
+    /// pattern. The earlier points that can be nearest to some point of the box are
+    /// gathered once per cell ([`Neighbours`]); each candidate is then a few exact
+    /// integer distances, stopped as soon as one comes within the best so far.
+    fn place_blue(&mut self, index: u32, cells: &[(u32, u32)]) -> Result<[u32; 2], PmjError> {
+        let m = self.level;
+        let per_cell = BLUE_NOISE_CANDIDATES / (cells.len() as u32).max(1);
+        let mut best: Option<([u32; 2], u64)> = None;
+        let mut gathered = Neighbours::new();
+        for &(cx, cy) in cells {
+            let (sx, sy) = {
+                let mut xs = StrataList::new();
+                let mut ys = StrataList::new();
+                self.valid_strata(cx, cy, &mut xs, &mut ys);
+                if xs.len == 0 || ys.len == 0 {
+                    continue;
                 }
-                // A candidate that comes within the best distance so far cannot win,
-                // so its search may stop there.
-                let d2 = self.nearest_d2(p, best.map_or(0, |(_, b)| b));
-                if best.is_none_or(|(_, b)| d2 > b) {
-                    best = Some((p, d2));
+                (
+                    xs.get(self.rng.next_below(xs.len)),
+                    ys.get(self.rng.next_below(ys.len)),
+                )
+            };
+            let origin = [within(sx, m, 0), within(sy, m, 0)];
+            let lattice = Lattice::new([self.rng.next_u32(), self.rng.next_u32()], per_cell);
+            let near = self
+                .neighbours(origin, m, &mut gathered)
+                .then_some(&gathered);
+            let (off, d2) = match near.and_then(|n| n.quantized(m)) {
+                Some(q) => {
+                    let off = lattice.offset(q.farthest(&lattice, per_cell), m);
+                    // The exact distance of the winner, to compare the two cells.
+                    (off, near.map_or(0, |n| n.nearest_d2(off, 0)))
                 }
+                None => self.best_exact(&lattice, per_cell, origin, near),
+            };
+            if best.is_none_or(|(_, b)| d2 > b) {
+                best = Some((
+                    [
+                        origin[0].wrapping_add(off[0]),
+                        origin[1].wrapping_add(off[1]),
+                    ],
+                    d2,
+                ));
             }
         }
         let (p, _) = best.ok_or(PmjError::NoValidStratum { index })?;
         self.mark(p, index);
         Ok(p)
+    }
+
+    /// The candidate of `lattice` farthest from its nearest neighbour, by exact
+    /// distances ([`Neighbours::nearest_d2`], or the grid when `near` is `None`): the
+    /// path for boxes that [`Neighbours::quantized`] does not cover (the first few
+    /// doublings). Returns the offset and its squared distance.
+    fn best_exact(
+        &self,
+        lattice: &Lattice,
+        count: u32,
+        origin: [u32; 2],
+        near: Option<&Neighbours>,
+    ) -> ([u32; 2], u64) {
+        let m = self.level;
+        let mut best = ([0, 0], 0u64);
+        for k in 0..count {
+            let off = lattice.offset(k, m);
+            let d2 = match near {
+                Some(near) => near.nearest_d2(off, best.1),
+                None => self.nearest_d2(
+                    [
+                        origin[0].wrapping_add(off[0]),
+                        origin[1].wrapping_add(off[1]),
+                    ],
+                    best.1,
+                ),
+            };
+            if k == 0 || d2 > best.1 {
+                best = (off, d2);
+            }
+        }
+        best
+    }
+
+    /// The earlier points that can be the nearest neighbour of some point of the box
+    /// `[origin, origin + 2^(32-m))²` (toroidal), relative to `origin`, into `near`;
+    /// `false` if more than [`Neighbours`] holds (the caller then searches the grid per
+    /// candidate).
+    ///
+    /// Rings of grid cells are visited outwards from the box's cell. Every gathered
+    /// point `q` gives an upper bound on the nearest distance of *every* box point (its
+    /// distance to the farthest corner of the box); the search stops once the next
+    /// ring is at least that far, and a point whose distance to the box exceeds the
+    /// bound is dropped: it is never the nearest.
+    fn neighbours(&self, origin: [u32; 2], m: u32, near: &mut Neighbours) -> bool {
+        let g = grid_bits(m);
+        let dim = 1u32 << g;
+        let mask = dim - 1;
+        let cell = 1u64 << (32 - g);
+        let side = 1u64 << (32 - m);
+        let base = strata_words(m);
+        let (cx, cy) = (top(origin[0], g), top(origin[1], g));
+        near.len = 0;
+        near.overflow = false;
+        let mut bound = u64::MAX;
+        // Rings 0..=dim/2 reach every cell of the torus. Ring r: the rows -r and r in
+        // full, the sides only in the rows between (offsets as wrapping u32).
+        for r in 0..=dim / 2 {
+            for row in 0..=2 * r {
+                let dy = row.wrapping_sub(r);
+                let y = cy.wrapping_add(dy) & mask;
+                let step = if row == 0 || row == 2 * r { 1 } else { 2 * r };
+                let mut col = 0;
+                while col <= 2 * r {
+                    let x = cx.wrapping_add(col.wrapping_sub(r)) & mask;
+                    col += step;
+                    // Without a branch on the (unpredictable) occupancy: an empty cell
+                    // reads point 0 and is then neither a bound nor kept.
+                    let slot = self.scratch.get(base + ((y << g) | x) as usize);
+                    let slot = slot.copied().unwrap_or(0);
+                    let q = self.point(slot.saturating_sub(1));
+                    let rel = [q[0].wrapping_sub(origin[0]), q[1].wrapping_sub(origin[1])];
+                    let (lo, hi) = box_d2_range(rel, side);
+                    let occupied = slot != 0;
+                    bound = bound.min(if occupied { hi } else { u64::MAX });
+                    near.push_if(occupied & (lo <= bound), rel, lo, bound);
+                }
+            }
+            // Every unvisited point lies in ring r+1 or beyond, at least r cells away.
+            let reach = u64::from(r) * cell;
+            if bound <= reach.saturating_mul(reach) {
+                break;
+            }
+        }
+        near.retain_within(bound);
+        !near.overflow
     }
 
     /// Whether cell (`cx`, `cy`) of the neighbour grid is empty (pmj02bn only).
@@ -544,6 +744,212 @@ impl StrataList {
     }
 }
 
+/// Room for the neighbour candidates of one box (pmj02bn). A (0,2) net leaves a few
+/// (typically 1 to 4) after pruning; more than this falls back to the grid search.
+const MAX_NEIGHBOURS: usize = 32;
+
+/// Earlier points near one candidate box: offsets from the box's origin, each with a
+/// lower bound on its squared distance to the box.
+struct Neighbours {
+    items: [([u32; 2], u64); MAX_NEIGHBOURS],
+    len: usize,
+    overflow: bool,
+}
+
+impl Neighbours {
+    const fn new() -> Self {
+        Self {
+            items: [([0; 2], 0); MAX_NEIGHBOURS],
+            len: 0,
+            overflow: false,
+        }
+    }
+
+    /// Add a point if `keep`; when full, first drop those farther than `bound` from
+    /// the box. (The slot is written either way, so the common path has no branch.)
+    #[inline]
+    fn push_if(&mut self, keep: bool, rel: [u32; 2], lo: u64, bound: u64) {
+        if self.len >= MAX_NEIGHBOURS {
+            self.retain_within(bound);
+        }
+        if let Some(slot) = self.items.get_mut(self.len) {
+            *slot = (rel, lo);
+            self.len += usize::from(keep);
+        } else {
+            self.overflow |= keep;
+        }
+    }
+
+    /// Keep only the points whose distance to the box can be `<= bound`, nearest first
+    /// (so that [`Neighbours::nearest_d2`] can give up early more often).
+    fn retain_within(&mut self, bound: u64) {
+        let mut kept: usize = 0;
+        for i in 0..self.len {
+            let Some(&item) = self.items.get(i) else {
+                break;
+            };
+            if item.1 > bound {
+                continue;
+            }
+            // Insertion by the lower bound into items[..kept] (kept <= i).
+            let mut j = kept;
+            while let Some(&prev) = j.checked_sub(1).and_then(|k| self.items.get(k)) {
+                if prev.1 <= item.1 {
+                    break;
+                }
+                if let Some(slot) = self.items.get_mut(j) {
+                    *slot = prev;
+                }
+                j -= 1;
+            }
+            if let Some(slot) = self.items.get_mut(j) {
+                *slot = item;
+            }
+            kept += 1;
+        }
+        self.len = kept;
+    }
+
+    /// The points in the coarse units of [`Quantized`] for a box of side `2^(32-m)`,
+    /// or `None` if one of them is too far for its invariant.
+    fn quantized(&self, m: u32) -> Option<Quantized> {
+        let shift = 32u32.checked_sub(m + QUANT_BITS)?;
+        let limit = (1i64 << (m + QUANT_BITS - 1).min(14)) - (1 << QUANT_BITS);
+        let mut q = Quantized {
+            items: [[0; 2]; MAX_NEIGHBOURS],
+            len: 0,
+        };
+        for ((rel, _), slot) in self.items.iter().take(self.len).zip(q.items.iter_mut()) {
+            // The signed short-way offset, floored to the unit.
+            let [x, y] = rel.map(|r| i64::from(r as i32) >> shift);
+            if x.abs() > limit || y.abs() > limit {
+                return None;
+            }
+            *slot = [x as i32, y as i32];
+            q.len += 1;
+        }
+        Some(q)
+    }
+
+    /// Squared toroidal distance from the box point at offset `off` to the nearest
+    /// gathered point, or any value `<= give_up` once one that close is found. Equal
+    /// to [`toroidal_d2`] of the absolute points: the origin cancels in the wrapped
+    /// differences.
+    #[inline]
+    fn nearest_d2(&self, off: [u32; 2], give_up: u64) -> u64 {
+        let mut best = u64::MAX;
+        for (rel, _) in self.items.iter().take(self.len) {
+            best = best.min(toroidal_d2(off, *rel));
+            if best <= give_up {
+                break;
+            }
+        }
+        best
+    }
+}
+
+/// Bits of the coarse position of a candidate inside its box, per axis, for
+/// [`Quantized`]: a `32 × 32` grid of the box.
+const QUANT_BITS: u32 = 5;
+
+/// The candidates of one box: a rank-1 lattice `(k / c, k·φ)` (the Fibonacci lattice's
+/// construction) in 0.32 fractions of the box, under a random toroidal shift.
+struct Lattice {
+    shift: [u32; 2],
+    step: u32,
+}
+
+/// `2^32 / φ`: the golden-ratio step, which spreads any number of points evenly.
+const GOLDEN_STEP: u32 = 0x9e37_79b9;
+
+impl Lattice {
+    fn new(shift: [u32; 2], count: u32) -> Self {
+        // 2^32 / count (0 when count is 1, and k is then only 0).
+        let step = ((1u64 << 32) / u64::from(count.max(1))) as u32;
+        Self { shift, step }
+    }
+
+    /// Candidate `k` as 0.32 fractions of the box.
+    #[inline]
+    fn fraction(&self, k: u32) -> [u32; 2] {
+        [
+            self.shift[0].wrapping_add(k.wrapping_mul(self.step)),
+            self.shift[1].wrapping_add(k.wrapping_mul(GOLDEN_STEP)),
+        ]
+    }
+
+    /// Candidate `k` as an offset inside the box of side `2^(32-m)`.
+    #[inline]
+    fn offset(&self, k: u32, m: u32) -> [u32; 2] {
+        let [x, y] = self.fraction(k);
+        [x >> m, y >> m]
+    }
+}
+
+/// The neighbours of one box in units of `2^-QUANT_BITS` of the box side, small enough
+/// that squared distances fit an `i32` and that no wrap round the torus is needed.
+///
+/// Invariant (checked by [`Neighbours::quantized`]): every coordinate `q` satisfies
+/// `|q| + 2^QUANT_BITS <= min(2^(m + QUANT_BITS - 1), 2^14)`. A candidate's coarse
+/// coordinate `c` is in `0..2^QUANT_BITS`, so `|c - q|` is at most half the torus
+/// (the linear difference is the toroidal one) and below `2^15`, and
+/// `(c - q)² + ...` stays below `2^31`. Coarse coordinates are the exact ones rounded
+/// down to the unit, so a coarse distance is within `√2` units of the exact one.
+struct Quantized {
+    items: [[i32; 2]; MAX_NEIGHBOURS],
+    len: usize,
+}
+
+impl Quantized {
+    /// Index of the first of the `count` candidates whose coarse distance to its
+    /// nearest neighbour is largest.
+    fn farthest(&self, lattice: &Lattice, count: u32) -> u32 {
+        const LANES: usize = BLUE_NOISE_CANDIDATES as usize;
+        // Interleaved coarse coordinates `x0, y0, x1, y1, ...`: with `i16` lanes the
+        // squared distance is one multiply-add of pairs (x86's `pmaddwd`).
+        let mut c = [0i16; 2 * LANES];
+        for (k, xy) in c.chunks_exact_mut(2).enumerate() {
+            let [fx, fy] = lattice.fraction(k as u32);
+            xy[0] = (fx >> (32 - QUANT_BITS)) as i16;
+            xy[1] = (fy >> (32 - QUANT_BITS)) as i16;
+        }
+        let mut d2 = [i32::MAX; LANES];
+        for &[qx, qy] in self.items.iter().take(self.len) {
+            // In range by the invariant: |q| <= 2^14.
+            let (qx, qy) = (qx as i16, qy as i16);
+            for (d, xy) in d2.iter_mut().zip(c.chunks_exact(2)) {
+                let dx = i32::from(xy[0].wrapping_sub(qx));
+                let dy = i32::from(xy[1].wrapping_sub(qy));
+                *d = (*d).min(dx * dx + dy * dy);
+            }
+        }
+        let live = d2.get(..count as usize).unwrap_or(&d2);
+        let max = live.iter().copied().max().unwrap_or(0);
+        live.iter().position(|&d| d == max).unwrap_or(0) as u32
+    }
+}
+
+/// Lower and upper bounds on the squared toroidal distance from the point at offset
+/// `rel` to the points `[0, side)²` (offsets from the same origin; `side <= 2^31`).
+///
+/// Per axis, with `u` the signed short-way offset: the linear distance from `u` to the
+/// interval ranges over `[near, far]`; the toroidal distance is the shorter of the
+/// linear one and the way round (`2^32 -` linear), so it lies in
+/// `[min(near, 2^32 - far), min(far, 2^31)]`.
+fn box_d2_range(rel: [u32; 2], side: u64) -> (u64, u64) {
+    let axis = |r: u32| {
+        let u = i64::from(r as i32);
+        let last = side as i64 - 1;
+        let near = (-u).max(u - last).max(0) as u64;
+        let far = u.abs().max((last - u).abs()) as u64;
+        let lo = near.min((1u64 << 32).saturating_sub(far));
+        let hi = far.min(1 << 31);
+        (lo * lo, hi * hi)
+    };
+    let (x, y) = (axis(rel[0]), axis(rel[1]));
+    (x.0 + y.0, x.1 + y.1)
+}
+
 /// Side of the neighbour grid, as a power of two, during the doubling ending at `2^m`.
 const fn grid_bits(m: u32) -> u32 {
     m.div_ceil(2)
@@ -658,6 +1064,129 @@ mod tests {
                 assert_eq!(it.nearest_d2(q, 0), slow, "after point {j}");
                 // Giving up early still reports a distance at or below the bound.
                 assert!(it.nearest_d2(q, slow) <= slow);
+            }
+        }
+    }
+
+    /// Squared toroidal distance from `p` to the nearest of `points`, plainly.
+    fn brute_nearest(points: &[[u32; 2]], p: [u32; 2]) -> u64 {
+        points.iter().map(|&q| toroidal_d2(p, q)).min().unwrap()
+    }
+
+    #[test]
+    fn box_bounds_hold_for_every_point_of_the_box() {
+        let mut rng = Pcg32::from_seed(5);
+        for m in 1..=16 {
+            let side = 1u64 << (32 - m);
+            for t in 0..2000 {
+                // Near the box, far from it, and at the extremes of the torus.
+                let rel = match t % 4 {
+                    0 => [rng.next_u32(), rng.next_u32()],
+                    1 => [rng.next_u32() >> (m - 1), rng.next_u32() >> (m - 1)],
+                    2 => [(rng.next_u32() >> m).wrapping_neg(), 1u32 << 31],
+                    _ => [(side as u32).wrapping_sub(1), 1u32 << 31 | 1],
+                };
+                let (lo, hi) = box_d2_range(rel, side);
+                for _ in 0..8 {
+                    let off = [rng.next_u32() >> m, rng.next_u32() >> m];
+                    let d2 = toroidal_d2(off, rel);
+                    assert!(lo <= d2 && d2 <= hi, "m {m} rel {rel:?} off {off:?}");
+                }
+                for corner in [[0, 0], [side - 1, side - 1], [0, side - 1], [side - 1, 0]] {
+                    let d2 = toroidal_d2([corner[0] as u32, corner[1] as u32], rel);
+                    assert!(lo <= d2 && d2 <= hi);
+                }
+            }
+        }
+    }
+
+    /// Runs pmj02bn to 4,096 points and, at every 5th point, takes the box of a random
+    /// stratum pair at the current level: the gathered neighbours must give the
+    /// brute-force nearest distance for points of the box, and the coarse search must
+    /// pick a candidate within its stated error of the exact best.
+    #[test]
+    fn neighbour_gathering_and_the_coarse_search_match_brute_force() {
+        const COUNT: usize = 4096;
+        let mut out = [[0u32; 2]; COUNT];
+        let mut scratch = [0u32; scratch_words(COUNT, Variant::Pmj02Bn)];
+        let mut it = Pmj02Iter::new(Variant::Pmj02Bn, 11, &mut out, &mut scratch).unwrap();
+        let mut probe = Pcg32::from_seed(17);
+        let (mut coarse_cases, mut fallbacks) = (0, 0);
+        for j in 0..COUNT {
+            it.next().unwrap();
+            if j < 1 || j % 5 != 1 {
+                continue;
+            }
+            let m = it.level;
+            let origin = [
+                within(probe.next_below(1 << m), m, 0),
+                within(probe.next_below(1 << m), m, 0),
+            ];
+            let mut near = Neighbours::new();
+            if !it.neighbours(origin, m, &mut near) {
+                fallbacks += 1;
+                continue;
+            }
+            let points = it.points();
+            let abs = |off: [u32; 2]| {
+                [
+                    origin[0].wrapping_add(off[0]),
+                    origin[1].wrapping_add(off[1]),
+                ]
+            };
+            let lattice = Lattice::new([probe.next_u32(), probe.next_u32()], BLUE_NOISE_CANDIDATES);
+            for k in 0..BLUE_NOISE_CANDIDATES {
+                let off = lattice.offset(k, m);
+                assert_eq!(
+                    near.nearest_d2(off, 0),
+                    brute_nearest(points, abs(off)),
+                    "after point {j}"
+                );
+            }
+            if let Some(q) = near.quantized(m) {
+                coarse_cases += 1;
+                let mut exact = [0f64; BLUE_NOISE_CANDIDATES as usize];
+                for (k, e) in (0..).zip(exact.iter_mut()) {
+                    *e = (brute_nearest(points, abs(lattice.offset(k, m))) as f64).sqrt();
+                }
+                let picked = exact[q.farthest(&lattice, BLUE_NOISE_CANDIDATES) as usize];
+                let best = exact.iter().copied().fold(0.0, f64::max);
+                // Each coarse distance is within sqrt(2) units of its exact one.
+                let unit = (1u64 << (32 - m - QUANT_BITS)) as f64;
+                assert!(
+                    picked >= best - 2.0 * 2f64.sqrt() * unit,
+                    "after point {j}: {picked} vs {best}"
+                );
+            }
+        }
+        // The coarse path is the common one; the grid fallback is rare.
+        assert!(coarse_cases > 600, "{coarse_cases} coarse cases");
+        assert!(fallbacks < 10, "{fallbacks} fallbacks");
+    }
+
+    #[test]
+    fn the_single_path_descent_lists_what_the_recursion_lists() {
+        for variant in [Variant::Pmj02, Variant::Pmj02Bn] {
+            const COUNT: usize = 1024;
+            let mut out = [[0u32; 2]; COUNT];
+            let mut scratch = [0u32; scratch_words(COUNT, Variant::Pmj02Bn)];
+            let mut it = Pmj02Iter::new(variant, 4, &mut out, &mut scratch).unwrap();
+            let mut probe = Pcg32::from_seed(8);
+            for _ in 0..COUNT {
+                it.next().unwrap();
+                let m = it.level;
+                // Any interval of any shape, occupied or not.
+                let shape = probe.next_below(m + 1);
+                let col = probe.next_below(1 << (m - shape));
+                let row = probe.next_below(1 << shape);
+                let (mut a, mut b) = (StrataList::new(), StrataList::new());
+                it.valid_x(shape, col, row, &mut a);
+                it.valid_x_all(shape, col, row, &mut b);
+                assert_eq!(a.items[..a.len as usize], b.items[..b.len as usize]);
+                let (mut a, mut b) = (StrataList::new(), StrataList::new());
+                it.valid_y(shape, col, row, &mut a);
+                it.valid_y_all(shape, col, row, &mut b);
+                assert_eq!(a.items[..a.len as usize], b.items[..b.len as usize]);
             }
         }
     }
