@@ -3,9 +3,12 @@
 //! ```text
 //! cargo run --release -p trisample-lab --example pmj_timing            # times for 4,096 and 65,536 points
 //! cargo run --release -p trisample-lab --example pmj_timing -- --stack 8192   # 65,536 pmj02bn in an 8 KiB thread
+//! cargo run --release -p trisample-lab --example pmj_timing -- --only pmj02bn       # one variant
+//! cargo run --release -p trisample-lab --example pmj_timing -- --only pmj02bn 4096  # one count, best of 100
 //! ```
 //!
-//! Not a benchmark (those live with the speed work): one process, best of 5 runs.
+//! Not a benchmark (those live with the speed work): one process, best of 5 runs (of 100
+//! when a count is given).
 
 use std::time::Instant;
 use trisample::generators::pmj::{self, Variant};
@@ -31,17 +34,27 @@ fn main() {
         println!("65536 pmj02bn points generated in a thread with a {bytes}-byte stack ({n})");
         return;
     }
-    for variant in [Variant::Pmj02, Variant::Pmj02Bn] {
-        for count in [4096usize, 65536] {
+    // `--only pmj02` / `--only pmj02bn` [count]: one variant (for a profiler), 100 runs
+    // of one count if given.
+    let variants: &[Variant] = match args.get(..2) {
+        Some([flag, v]) if flag == "--only" && v == "pmj02" => &[Variant::Pmj02],
+        Some([flag, v]) if flag == "--only" && v == "pmj02bn" => &[Variant::Pmj02Bn],
+        _ => &[Variant::Pmj02, Variant::Pmj02Bn],
+    };
+    let one_count: Option<usize> = args.get(2).and_then(|c| c.parse().ok());
+    let counts = one_count.map_or(vec![4096usize, 65536], |c| vec![c]);
+    let runs = if one_count.is_some() { 100 } else { 5 };
+    for &variant in variants {
+        for &count in &counts {
             let mut best = f64::INFINITY;
-            for _ in 0..5 {
+            for _ in 0..runs {
                 let t = Instant::now();
                 let points = run(variant, count);
                 best = best.min(t.elapsed().as_secs_f64());
                 std::hint::black_box(points);
             }
             println!(
-                "{variant:?} {count:>6} points: {:.2} ms (best of 5)",
+                "{variant:?} {count:>6} points: {:.2} ms (best of {runs})",
                 best * 1e3
             );
         }
