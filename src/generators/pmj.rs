@@ -540,8 +540,9 @@ impl<'a> Pmj02Iter<'a> {
     /// Rings of grid cells are visited outwards from the box's cell. Every gathered
     /// point `q` gives an upper bound on the nearest distance of *every* box point (its
     /// distance to the farthest corner of the box); the search stops once the next
-    /// ring is at least that far, and a point whose distance to the box exceeds the
-    /// bound is dropped: it is never the nearest.
+    /// ring is at least that far (`r` cells plus the box's margin inside its cell), and
+    /// a point whose distance to the box exceeds the bound is dropped: it is never the
+    /// nearest.
     fn neighbours(&self, origin: [u32; 2], m: u32, near: &mut Neighbours) -> bool {
         let g = grid_bits(m);
         let dim = 1u32 << g;
@@ -552,6 +553,15 @@ impl<'a> Pmj02Iter<'a> {
         let (cx, cy) = (top(origin[0], g), top(origin[1], g));
         near.len = 0;
         near.overflow = false;
+        // The box's smallest distance to an edge of its cell (the box lies inside it).
+        let margin = origin
+            .iter()
+            .map(|&o| {
+                let before = u64::from(o) & (cell - 1);
+                before.min(cell.saturating_sub(before + side))
+            })
+            .min()
+            .unwrap_or(0);
         let mut bound = u64::MAX;
         // Rings 0..=dim/2 reach every cell of the torus. Ring r: the rows -r and r in
         // full, the sides only in the rows between (offsets as wrapping u32).
@@ -576,8 +586,9 @@ impl<'a> Pmj02Iter<'a> {
                     near.push_if(occupied & (lo <= bound), rel, lo, bound);
                 }
             }
-            // Every unvisited point lies in ring r+1 or beyond, at least r cells away.
-            let reach = u64::from(r) * cell;
+            // Every unvisited point lies in ring r+1 or beyond: r cells away from the
+            // box's cell, plus the box's margin inside its cell.
+            let reach = u64::from(r) * cell + margin;
             if bound <= reach.saturating_mul(reach) {
                 break;
             }
@@ -908,19 +919,31 @@ impl Quantized {
         // Interleaved coarse coordinates `x0, y0, x1, y1, ...`: with `i16` lanes the
         // squared distance is one multiply-add of pairs (x86's `pmaddwd`).
         let mut c = [0i16; 2 * LANES];
-        for (k, xy) in c.chunks_exact_mut(2).enumerate() {
-            let [fx, fy] = lattice.fraction(k as u32);
+        // `Lattice::fraction(k)` by running sums (the same values, without multiplies).
+        let [mut fx, mut fy] = lattice.fraction(0);
+        for xy in c.chunks_exact_mut(2) {
             xy[0] = (fx >> (32 - QUANT_BITS)) as i16;
             xy[1] = (fy >> (32 - QUANT_BITS)) as i16;
+            fx = fx.wrapping_add(lattice.step);
+            fy = fy.wrapping_add(GOLDEN_STEP);
         }
         let mut d2 = [i32::MAX; LANES];
-        for &[qx, qy] in self.items.iter().take(self.len) {
-            // In range by the invariant: |q| <= 2^14.
-            let (qx, qy) = (qx as i16, qy as i16);
+        // In range by the invariant: |q| <= 2^14.
+        let coarse = |xy: &[i16], [qx, qy]: [i32; 2]| {
+            let dx = i32::from(xy[0].wrapping_sub(qx as i16));
+            let dy = i32::from(xy[1].wrapping_sub(qy as i16));
+            dx * dx + dy * dy
+        };
+        let mut near = self.items.iter().take(self.len);
+        // The first point sets the distances, the others lower them.
+        if let Some(&q) = near.next() {
             for (d, xy) in d2.iter_mut().zip(c.chunks_exact(2)) {
-                let dx = i32::from(xy[0].wrapping_sub(qx));
-                let dy = i32::from(xy[1].wrapping_sub(qy));
-                *d = (*d).min(dx * dx + dy * dy);
+                *d = coarse(xy, q);
+            }
+        }
+        for &q in near {
+            for (d, xy) in d2.iter_mut().zip(c.chunks_exact(2)) {
+                *d = (*d).min(coarse(xy, q));
             }
         }
         let live = d2.get(..count as usize).unwrap_or(&d2);
@@ -1135,8 +1158,11 @@ mod tests {
                 ]
             };
             let lattice = Lattice::new([probe.next_u32(), probe.next_u32()], BLUE_NOISE_CANDIDATES);
-            for k in 0..BLUE_NOISE_CANDIDATES {
-                let off = lattice.offset(k, m);
+            // Every candidate, and the box's corners.
+            let last = ((1u64 << (32 - m)) - 1) as u32;
+            let corners = [[0, 0], [last, 0], [0, last], [last, last]];
+            let offsets = (0..BLUE_NOISE_CANDIDATES).map(|k| lattice.offset(k, m));
+            for off in offsets.chain(corners) {
                 assert_eq!(
                     near.nearest_d2(off, 0),
                     brute_nearest(points, abs(off)),
