@@ -405,6 +405,75 @@ impl<'a> Pmj02Iter<'a> {
         }
     }
 
+    /// The only valid `x` stratum below interval (`col`, `row`) of `shape` when the
+    /// descent never finds both children free: `Ok(None)` if there is none, `Err(())`
+    /// where it would branch (then [`Self::valid_x`] lists them).
+    fn single_x(&self, mut shape: u32, mut col: u32, mut row: u32) -> Result<Option<u32>, ()> {
+        if self.occupied(shape, col, row) {
+            return Ok(None);
+        }
+        while shape > 0 {
+            let (s, c, r) = (shape - 1, 2 * col, row / 2);
+            match (self.occupied(s, c, r), self.occupied(s, c + 1, r)) {
+                (false, false) => return Err(()),
+                (false, true) => col = c,
+                (true, false) => col = c + 1,
+                (true, true) => return Ok(None),
+            }
+            (shape, row) = (s, r);
+        }
+        Ok(Some(col))
+    }
+
+    /// As [`Self::single_x`] for the `y` strata.
+    fn single_y(&self, mut shape: u32, mut col: u32, mut row: u32) -> Result<Option<u32>, ()> {
+        if self.occupied(shape, col, row) {
+            return Ok(None);
+        }
+        while shape < self.level {
+            let (s, c, r) = (shape + 1, col / 2, 2 * row);
+            match (self.occupied(s, c, r), self.occupied(s, c, r + 1)) {
+                (false, false) => return Err(()),
+                (false, true) => row = r,
+                (true, false) => row = r + 1,
+                (true, true) => return Ok(None),
+            }
+            (shape, col) = (s, c);
+        }
+        Ok(Some(row))
+    }
+
+    /// A uniformly drawn pair of valid `x` and `y` strata of sub-quadrant cell
+    /// (`cx`, `cy`), or `None` if either axis has none. When both are single (always,
+    /// in a complete (0,2) net) no lists are built; the random draws are the same as
+    /// drawing from one-element lists, so the points do not depend on the path.
+    fn pick_strata(&mut self, cx: u32, cy: u32) -> Option<(u32, u32)> {
+        let m = self.level;
+        let single = if m.is_multiple_of(2) {
+            (self.single_x(m / 2, cx, cy), self.single_y(m / 2, cx, cy))
+        } else {
+            (
+                self.single_x((m - 1) / 2, cx, cy / 2),
+                self.single_y(m.div_ceil(2), cx / 2, cy),
+            )
+        };
+        if let (Ok(x), Ok(y)) = single {
+            let (x, y) = (x?, y?);
+            let _ = (self.rng.next_below(1), self.rng.next_below(1));
+            return Some((x, y));
+        }
+        let mut xs = StrataList::new();
+        let mut ys = StrataList::new();
+        self.valid_strata(cx, cy, &mut xs, &mut ys);
+        if xs.len == 0 || ys.len == 0 {
+            return None;
+        }
+        Some((
+            xs.get(self.rng.next_below(xs.len)),
+            ys.get(self.rng.next_below(ys.len)),
+        ))
+    }
+
     /// The valid `x` and `y` strata (finest resolution) of sub-quadrant cell (`cx`, `cy`).
     fn valid_strata(&self, cx: u32, cy: u32, xs: &mut StrataList, ys: &mut StrataList) {
         let m = self.level;
@@ -425,14 +494,9 @@ impl<'a> Pmj02Iter<'a> {
         }
         let m = self.level;
         for &(cx, cy) in cells {
-            let mut xs = StrataList::new();
-            let mut ys = StrataList::new();
-            self.valid_strata(cx, cy, &mut xs, &mut ys);
-            if xs.len == 0 || ys.len == 0 {
+            let Some((sx, sy)) = self.pick_strata(cx, cy) else {
                 continue;
-            }
-            let sx = xs.get(self.rng.next_below(xs.len));
-            let sy = ys.get(self.rng.next_below(ys.len));
+            };
             // The stratum in the top `m` bits, uniform random bits below.
             let p = [
                 within(sx, m, self.rng.next_u32()),
@@ -460,17 +524,8 @@ impl<'a> Pmj02Iter<'a> {
         let mut best: Option<([u32; 2], u64)> = None;
         let mut gathered = Neighbours::new();
         for &(cx, cy) in cells {
-            let (sx, sy) = {
-                let mut xs = StrataList::new();
-                let mut ys = StrataList::new();
-                self.valid_strata(cx, cy, &mut xs, &mut ys);
-                if xs.len == 0 || ys.len == 0 {
-                    continue;
-                }
-                (
-                    xs.get(self.rng.next_below(xs.len)),
-                    ys.get(self.rng.next_below(ys.len)),
-                )
+            let Some((sx, sy)) = self.pick_strata(cx, cy) else {
+                continue;
             };
             let origin = [within(sx, m, 0), within(sy, m, 0)];
             let lattice = Lattice::new([self.rng.next_u32(), self.rng.next_u32()], per_cell);
@@ -1209,10 +1264,17 @@ mod tests {
                 it.valid_x(shape, col, row, &mut a);
                 it.valid_x_all(shape, col, row, &mut b);
                 assert_eq!(a.items[..a.len as usize], b.items[..b.len as usize]);
+                let single = |found: Result<Option<u32>, ()>, list: &StrataList| match found {
+                    Ok(Some(v)) => list.len == 1 && list.items[0] == v as u16,
+                    Ok(None) => list.len == 0,
+                    Err(()) => list.len >= 2,
+                };
+                assert!(single(it.single_x(shape, col, row), &b));
                 let (mut a, mut b) = (StrataList::new(), StrataList::new());
                 it.valid_y(shape, col, row, &mut a);
                 it.valid_y_all(shape, col, row, &mut b);
                 assert_eq!(a.items[..a.len as usize], b.items[..b.len as usize]);
+                assert!(single(it.single_y(shape, col, row), &b));
             }
         }
     }
