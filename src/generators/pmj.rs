@@ -973,7 +973,10 @@ impl Quantized {
         const LANES: usize = BLUE_NOISE_CANDIDATES as usize;
         // Interleaved coarse coordinates `x0, y0, x1, y1, ...`: with `i16` lanes the
         // squared distance is one multiply-add of pairs (x86's `pmaddwd`).
+        // Only the first `count` lanes are used (50 each when two sub-quadrants share).
+        let n = (count as usize).min(LANES);
         let mut c = [0i16; 2 * LANES];
+        let c = c.get_mut(..2 * n).unwrap_or_default();
         // `Lattice::fraction(k)` by running sums (the same values, without multiplies).
         let [mut fx, mut fy] = lattice.fraction(0);
         for xy in c.chunks_exact_mut(2) {
@@ -983,6 +986,7 @@ impl Quantized {
             fy = fy.wrapping_add(GOLDEN_STEP);
         }
         let mut d2 = [i32::MAX; LANES];
+        let d2 = d2.get_mut(..n).unwrap_or_default();
         // In range by the invariant: |q| <= 2^14.
         let coarse = |xy: &[i16], [qx, qy]: [i32; 2]| {
             let dx = i32::from(xy[0].wrapping_sub(qx as i16));
@@ -1001,9 +1005,8 @@ impl Quantized {
                 *d = (*d).min(coarse(xy, q));
             }
         }
-        let live = d2.get(..count as usize).unwrap_or(&d2);
-        let max = live.iter().copied().max().unwrap_or(0);
-        live.iter().position(|&d| d == max).unwrap_or(0) as u32
+        let max = d2.iter().copied().max().unwrap_or(0);
+        d2.iter().position(|&d| d == max).unwrap_or(0) as u32
     }
 }
 
