@@ -512,12 +512,14 @@ impl<'a> Pmj02Iter<'a> {
     /// one farthest from its nearest earlier point wins.
     ///
     /// In each cell one pair of valid strata is drawn (in a (0,2) net it is the only
-    /// pair), which fixes a box of `2^-m × 2^-m`. The candidates are a Hammersley set
-    /// (`k / c`, bit-reversed `k`) in that box under a random toroidal shift, so they
-    /// cover the box evenly; the shift's bits also fill the bits below the candidate
-    /// pattern. The earlier points that can be nearest to some point of the box are
-    /// gathered once per cell ([`Neighbours`]); each candidate is then a few exact
-    /// integer distances, stopped as soon as one comes within the best so far.
+    /// pair), which fixes a box of `2^-m × 2^-m`. The candidates are a rank-1 lattice
+    /// ([`Lattice`]: `k / c`, `k·φ`) in that box under a random toroidal shift, so they
+    /// cover the box evenly; the shift's bits also fill the bits below the pattern. The
+    /// earlier points that can be nearest to some point of the box are gathered once
+    /// per cell ([`Self::neighbours`]); the candidates are then ranked by coarse
+    /// distances all at once ([`Quantized::farthest`]), or, where the coarse grid does
+    /// not apply, by exact distances ([`Self::best_exact`]). Between two cells the
+    /// winners' exact distances decide.
     fn place_blue(&mut self, index: u32, cells: &[(u32, u32)]) -> Result<[u32; 2], PmjError> {
         let m = self.level;
         let per_cell = BLUE_NOISE_CANDIDATES / (cells.len() as u32).max(1);
