@@ -164,15 +164,14 @@ fn blue_noise_variant_spreads_points_apart() {
              random {:.3} / {:.3}",
             bn.0, bn.1, plain.0, plain.1, sobol.0, sobol.1, random.0, random.1
         );
-        // Blue noise: at 1,024 points the closest pair is farther apart than in plain
-        // pmj02 and in Sobol' (the (0,2) constraints fix each point's strata, so the
-        // candidates differ only in the sub-quadrant choice and the position inside the
-        // strata). At 4,096 the gain is gone: with 100 candidates pmj02bn measures
-        // 0.98x pmj02 and 1.01x Sobol' here (seeds 0-7), 0.94x pmj02 over 48 seeds
-        // (`lab/examples/blue_noise.rs -- --n 4096 --seeds 48`). The 10-candidate
-        // version passed a 1.1x bar on seeds 0-7 but was 1.04x over those 48 seeds.
-        // So 4,096 only asserts that nothing collapsed.
-        let bar = if count == 1024 { 1.1 } else { 0.9 };
+        // Blue noise: the closest pair is farther apart than in plain pmj02 and in
+        // Sobol' (the (0,2) constraints fix each point's strata, so the candidates
+        // differ only in the sub-quadrant choice and the position inside the strata).
+        // At 4,096 the uncapped best-of-100 search was 0.98x pmj02 here (0.94x over
+        // 48 seeds); capping the distance a candidate is scored by (`cap_d2` in
+        // `src/generators/pmj.rs`) restored the 1.1x bar. Measured ratios for seeds
+        // 0-7 are printed above; over more seeds see docs/BENCHMARKS.md, goal 3.
+        let bar = 1.1;
         assert!(
             bn.1 > bar * sobol.1,
             "min NN: pmj02bn {} vs Sobol' {}",

@@ -8,7 +8,7 @@
 //! 65,536 pmj02 points, 392 KiB for pmj02bn; 6.5 KiB / 22.5 KiB for 4,096); the library
 //! never allocates. Its own stack use is about 3 KiB by the sizes of its arrays (two
 //! strata lists of 256 `u16`; for pmj02bn the gathered neighbours, 512 bytes, and the
-//! coarse coordinates and distances of 100 candidates, 800 bytes; plus a recursion at
+//! coarse coordinates, distances and centre keys of 100 candidates, 1,000 bytes; plus a recursion at
 //! most 9 frames deep that a complete (0,2) net never enters);
 //! `lab/examples/pmj_timing.rs -- --stack 16384` runs 65,536 pmj02bn points in a thread
 //! with a 16 KiB stack, the smallest that glibc hands out.
@@ -39,7 +39,11 @@
 //! child once the previous doubling is complete), so a point's freedom is the choice of
 //! sub-quadrant and its position inside its strata. pmj02bn tries
 //! [`BLUE_NOISE_CANDIDATES`] (100, as Helmer's pmj-cpp) candidates per point and keeps
-//! the one farthest (toroidal distance) from the points already placed; for points
+//! the one farthest (toroidal distance) from the points already placed, with the
+//! distance capped at `1 / (4·sqrt(2^m))`: among candidates at least that far from every
+//! earlier point the one nearest its box's centre wins (uncapped, the greedy search
+//! pushed points to the boxes' edges and corners, and at 4,096 points the closest pair
+//! ended up closer than in plain pmj02; see the private `cap_d2`); for points
 //! `2n..3n` the candidates are split over both empty sub-quadrants of the cell (points
 //! `3n..4n` take the one left). Since the strata are forced, the candidates of one
 //! sub-quadrant all lie in one box of `2^-m × 2^-m`, which makes the search cheap:
@@ -52,16 +56,17 @@
 //!    under a random toroidal shift, so they cover it evenly;
 //! 3. their distances are computed all at once on a `32 × 32` grid of the box in
 //!    `i16`/`i32` lanes (the invariant that keeps them within a unit of the exact ones
-//!    and free of overflow is stated at the private `Quantized`); the winner's exact
-//!    integer distance then decides between the two sub-quadrants. Boxes that the
+//!    and free of overflow is stated at the private `Quantized`), capped, with the
+//!    centre as the tie-break; the winner's exact integer distance, capped the same
+//!    way, then decides between the two sub-quadrants (the first on a tie). Boxes that the
 //!    coarse grid cannot cover (the first doublings, whose boxes span much of the
-//!    torus) use exact distances for every candidate.
+//!    torus) use exact distances for every candidate, uncapped.
 //!
 //! The gain shrinks as the count grows: at 1,024 points the closest pair is about 1.2x
-//! to 1.5x farther apart than in pmj02 (depending on the seeds averaged), at 4,096
-//! about the same as pmj02, and there more candidates do not help (each late point's
-//! box is a small fraction of the nearest-neighbour distance, and where it lies is
-//! fixed by the earlier points). Measured in `tests/pmj02.rs` and `docs/BENCHMARKS.md`.
+//! to 1.4x farther apart than in pmj02 (depending on the seeds averaged), at 4,096
+//! about 1.1x (each late point's box is a small fraction of the nearest-neighbour
+//! distance, and where it lies is fixed by the earlier points). Measured in
+//! `tests/pmj02.rs` and `docs/BENCHMARKS.md`.
 //!
 //! Every prefix of `2^m` points is then a (0, m, 2)-net in base 2: each elementary
 //! interval of area `2^-m` holds exactly one point (tested for every prefix up to
@@ -523,6 +528,7 @@ impl<'a> Pmj02Iter<'a> {
     fn place_blue(&mut self, index: u32, cells: &[(u32, u32)]) -> Result<[u32; 2], PmjError> {
         let m = self.level;
         let per_cell = BLUE_NOISE_CANDIDATES / (cells.len() as u32).max(1);
+        let cap = cap_d2(m.min(16));
         let mut best: Option<([u32; 2], u64)> = None;
         let mut gathered = Neighbours::new();
         for &(cx, cy) in cells {
@@ -536,12 +542,14 @@ impl<'a> Pmj02Iter<'a> {
                 .then_some(&gathered);
             let (off, d2) = match near.and_then(|n| n.quantized(m)) {
                 Some(q) => {
-                    let off = lattice.offset(q.farthest(&lattice, per_cell), m);
+                    let off = lattice.offset(q.farthest(&lattice, per_cell, m), m);
                     // The exact distance of the winner, to compare the two cells.
                     (off, near.map_or(0, |n| n.nearest_d2(off, 0)))
                 }
                 None => self.best_exact(&lattice, per_cell, origin, near),
             };
+            // Capped as the candidates were: a tie at the cap keeps the first cell.
+            let d2 = d2.min(cap);
             if best.is_none_or(|(_, b)| d2 > b) {
                 best = Some((
                     [
@@ -969,9 +977,10 @@ struct Quantized {
 }
 
 impl Quantized {
-    /// Index of the first of the `count` candidates whose coarse distance to its
-    /// nearest neighbour is largest.
-    fn farthest(&self, lattice: &Lattice, count: u32) -> u32 {
+    /// Index of the candidate, of the first `count`, whose coarse distance to its
+    /// nearest neighbour, capped at [`cap_d2`]`(m)`, is largest; among several at the
+    /// cap the one nearest the box's centre, else the first.
+    fn farthest(&self, lattice: &Lattice, count: u32, m: u32) -> u32 {
         const LANES: usize = BLUE_NOISE_CANDIDATES as usize;
         // Interleaved coarse coordinates `x0, y0, x1, y1, ...`: with `i16` lanes the
         // squared distance is one multiply-add of pairs (x86's `pmaddwd`).
@@ -979,11 +988,21 @@ impl Quantized {
         let n = (count as usize).min(LANES);
         let mut c = [0i16; 2 * LANES];
         let c = c.get_mut(..2 * n).unwrap_or_default();
+        // `CENTRE_SPAN` less the squared distance to the box's centre, in doubled
+        // coarse units (coordinates `0..2^QUANT_BITS`, the centre `2^QUANT_BITS - 1`
+        // doubled): at least `2^11 - 2·31² = 126`, so positive.
+        const CENTRE_SPAN: i16 = 1 << 11;
+        let mid = (1i16 << QUANT_BITS) - 1;
+        let mut near_centre = [0i16; LANES];
+        let near_centre = near_centre.get_mut(..n).unwrap_or_default();
         // `Lattice::fraction(k)` by running sums (the same values, without multiplies).
         let [mut fx, mut fy] = lattice.fraction(0);
-        for xy in c.chunks_exact_mut(2) {
-            xy[0] = (fx >> (32 - QUANT_BITS)) as i16;
-            xy[1] = (fy >> (32 - QUANT_BITS)) as i16;
+        for (xy, nc) in c.chunks_exact_mut(2).zip(near_centre.iter_mut()) {
+            let (x, y) = (fx >> (32 - QUANT_BITS), fy >> (32 - QUANT_BITS));
+            xy[0] = x as i16;
+            xy[1] = y as i16;
+            let (x, y) = (2 * x as i16 - mid, 2 * y as i16 - mid);
+            *nc = CENTRE_SPAN - (x * x + y * y);
             fx = fx.wrapping_add(lattice.step);
             fy = fy.wrapping_add(GOLDEN_STEP);
         }
@@ -1007,9 +1026,39 @@ impl Quantized {
                 *d = (*d).min(coarse(xy, q));
             }
         }
+        // [`cap_d2`] in coarse units: `2^(60 - m)` over the unit squared,
+        // `2^(2·(32 - m - QUANT_BITS))`, is `2^(m + 2·QUANT_BITS - 4)`, exact, and at
+        // most 2^22 for m <= 16.
+        let cap = 1i32 << (m + 2 * QUANT_BITS - 4).min(22);
+        // One key per candidate, branch-free: below the cap the coarse distance; at or
+        // over it `cap + near_centre` (`near_centre` in `1..=CENTRE_SPAN`). So every
+        // capped key is above every uncapped one, the capped ones rank by nearness to
+        // the centre, and the first maximum is the pick (tested against a plain scan).
+        // At most `2^22 + 2^11`: no overflow.
+        for (d, &nc) in d2.iter_mut().zip(near_centre.iter()) {
+            *d = if *d >= cap { cap + i32::from(nc) } else { *d };
+        }
         let max = d2.iter().copied().max().unwrap_or(0);
         d2.iter().position(|&d| d == max).unwrap_or(0) as u32
     }
+}
+
+/// The cap on a candidate's squared nearest-neighbour distance during the doubling
+/// ending at `2^m` points, in units of `2^-64`: a radius of `1 / (4·sqrt(2^m))` of the
+/// unit torus, squared `2^-m / 16`, i.e. `2^(60 - m)` (exact; `m <= 16`).
+///
+/// Uncapped, the best of 100 candidates is wherever the box is farthest from its
+/// neighbours, usually an edge or a corner; the later doublings' strata are forced by
+/// those positions, and at 4,096 points the closest pair came out closer than in plain
+/// pmj02 (0.95x over 256 seeds). Capped, any candidate at least the radius away from
+/// every earlier point is as good as any other, and among those the one nearest the
+/// box's centre wins ([`Quantized::farthest`]). The radius was chosen from 10/256 to
+/// 58/256 (squared) over 256 seeds; 16/256 to 30/256 measure alike within their
+/// standard errors (`docs/BENCHMARKS.md`, goal 3). The exact path of the first
+/// doublings ([`Pmj02Iter::best_exact`]) is not capped: centring those first few points
+/// raised the 4,096-point distance further but cost about as much at 1,024.
+const fn cap_d2(m: u32) -> u64 {
+    1 << (60 - m)
 }
 
 /// Lower and upper bounds on the squared toroidal distance from the point at offset
@@ -1231,11 +1280,14 @@ mod tests {
             }
             if let Some(q) = near.quantized(m) {
                 coarse_cases += 1;
+                // Exact distances, capped as the search caps them.
+                let cap = (cap_d2(m) as f64).sqrt();
                 let mut exact = [0f64; BLUE_NOISE_CANDIDATES as usize];
                 for (k, e) in (0..).zip(exact.iter_mut()) {
-                    *e = (brute_nearest(points, abs(lattice.offset(k, m))) as f64).sqrt();
+                    let d = (brute_nearest(points, abs(lattice.offset(k, m))) as f64).sqrt();
+                    *e = d.min(cap);
                 }
-                let picked = exact[q.farthest(&lattice, BLUE_NOISE_CANDIDATES) as usize];
+                let picked = exact[q.farthest(&lattice, BLUE_NOISE_CANDIDATES, m) as usize];
                 let best = exact.iter().copied().fold(0.0, f64::max);
                 // Each coarse distance is within sqrt(2) units of its exact one.
                 let unit = (1u64 << (32 - m - QUANT_BITS)) as f64;
@@ -1248,6 +1300,53 @@ mod tests {
         // The coarse path is the common one; the grid fallback is rare.
         assert!(coarse_cases > 600, "{coarse_cases} coarse cases");
         assert!(fallbacks < 10, "{fallbacks} fallbacks");
+    }
+
+    /// The coarse cap is `cap_d2` in coarse units exactly, and `Quantized::farthest`
+    /// picks what a plain scan picks: the largest capped coarse distance, then the
+    /// smallest distance to the box's centre, then the first index.
+    #[test]
+    fn the_capped_coarse_search_matches_a_plain_scan() {
+        let mut rng = Pcg32::from_seed(23);
+        for m in 1..=16u32 {
+            let unit = 1u64 << (32 - m - QUANT_BITS);
+            let coarse_cap = 1u64 << (m + 2 * QUANT_BITS - 4);
+            assert_eq!(coarse_cap * unit * unit, cap_d2(m));
+            let limit = (1i64 << (m + QUANT_BITS - 1).min(14)) - (1 << QUANT_BITS);
+            for t in 0..300 {
+                let mut q = Quantized {
+                    items: [[0; 2]; MAX_NEIGHBOURS],
+                    len: 1 + (t % 4),
+                };
+                // Neighbours near the box (so that some candidates are under the cap
+                // and some over), within the invariant's limit.
+                let reach = (4 * (coarse_cap as f64).sqrt() as i64).min(limit).max(1);
+                for item in q.items.iter_mut().take(q.len) {
+                    *item = [0, 1]
+                        .map(|_| (i64::from(rng.next_below(2 * reach as u32 + 1)) - reach) as i32);
+                }
+                let count = [BLUE_NOISE_CANDIDATES, BLUE_NOISE_CANDIDATES / 2][t % 2];
+                let lattice = Lattice::new([rng.next_u32(), rng.next_u32()], count);
+                let key = |k: u32| {
+                    let [fx, fy] = lattice
+                        .fraction(k)
+                        .map(|f| i64::from(f >> (32 - QUANT_BITS)));
+                    let d = q.items[..q.len]
+                        .iter()
+                        .map(|&[x, y]| (fx - i64::from(x)).pow(2) + (fy - i64::from(y)).pow(2))
+                        .min()
+                        .unwrap()
+                        .min(coarse_cap as i64);
+                    let mid = (1i64 << QUANT_BITS) - 1;
+                    let centre = (2 * fx - mid).pow(2) + (2 * fy - mid).pow(2);
+                    // At the cap the centre decides; below it only the distance.
+                    let centre = if d == coarse_cap as i64 { centre } else { 0 };
+                    (d, -centre, -i64::from(k))
+                };
+                let plain = (0..count).max_by_key(|&k| key(k)).unwrap();
+                assert_eq!(q.farthest(&lattice, count, m), plain, "m {m} t {t}");
+            }
+        }
     }
 
     #[test]
