@@ -8,21 +8,22 @@
 //! receiver under an equilateral light, `docs/report.md`, "Where Basu–Owen wins")
 //! measured:
 //!
-//! - against a **fresh randomized 2-D net per pixel**, Basu–Owen won 21 of the 24 cells
+//! - against a **fresh randomized 2-D net per pixel**, Basu–Owen won 18 of the 24 cells
 //!   with a receiver under a wide, close light, `R/h ≥ 1` and `d/R ≤ 0.5` (`R` the
 //!   light's circumradius, `h` the receiver's distance to the light's plane, `d` its
-//!   offset along the plane from the light's centroid; ratios 0.68x to 136x), and lost
-//!   69 of the other 74 (0.05x to 1.24x). A light cut by the receiver's tangent plane
-//!   (part of it below the horizon, as for the box faces in the report) gives a kinked
-//!   integrand, which is also Basu–Owen's case (it won the box by 1.1x to 1.9x with the
-//!   large light);
+//!   offset along the plane from the light's centroid; ratios 0.54x to 191x), and lost
+//!   all 74 others (0.05x to 0.83x). A light cut by the receiver's tangent plane (part
+//!   of it below the horizon, as for the box faces in the report) gives a kinked
+//!   integrand, which is also Basu–Owen's case (it won the box by 1.1x to 1.6x at 4
+//!   and 16 spp with the large light);
 //! - against **pbrt-v4's shared, per-pixel shifted pmj02bn sequences**
 //!   ([`Pmj02BnSampler`](crate::generators::pmj02bn_sampler::Pmj02BnSampler)),
-//!   Basu–Owen won all 98 cells of the map (1.2x to 165x), so the rule always picks it.
+//!   Basu–Owen won all 98 cells of the map (1.1x to 228x), so the rule always picks it.
 //!
 //! The rule sees only the unoccluded geometry: in the report's scene, against fresh
-//! nets, it beats both pure methods at 16 spp with the large light and falls 2% to 22%
-//! behind plain Basu–Owen elsewhere, which also wins the penumbra and silhouettes.
+//! nets, it beats both pure methods at 16 spp with the large light, falls up to 12%
+//! behind plain Basu–Owen at 4 spp and ties both within noise at 64 and 256 spp,
+//! because Basu–Owen also wins the penumbra, which the rule cannot see.
 //! **Keep one choice per pixel and light** (e.g. from the first camera sample's shading
 //! point): switching inside a pixel splits both stratified sets.
 //!

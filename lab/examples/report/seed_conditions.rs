@@ -11,7 +11,8 @@
 //!   the first `spp` points per pixel, shifted per pixel and dimension by the
 //!   blue-noise tile;
 //! - **fresh** ("strong baseline"): a freshly randomized pmj02bn net per pixel and
-//!   dimension.
+//!   dimension, its order shuffled per pixel and dimension so that the dimensions'
+//!   point `k`s are not correlated.
 //!
 //! The traditional map reads the light dimensions' 2-D points; Basu–Owen reads the
 //! sampler's 1-D form at the same dimension (pbrt's `(perm(i) + δ)/spp` with the
@@ -39,7 +40,7 @@ use std::time::Instant;
 use trisample::Triangle;
 use trisample::generators::Generator as _;
 use trisample::generators::pmj::{self, Variant};
-use trisample::generators::pmj02bn_sampler::Pmj02BnSampler;
+use trisample::generators::pmj02bn_sampler::{Pmj02BnSampler, permutation_element};
 use trisample::generators::random::hash32_pair;
 use trisample::light_choice::{Choice, TwoDimensionalSamples, choose};
 use trisample::{basu_owen, square_root};
@@ -403,6 +404,7 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
         let mut dims = [vec![[0u32; 2]; n], vec![[0u32; 2]; n], vec![[0u32; 2]; n]];
         let mut one = vec![0u32; n];
         let mut scratch = vec![0u32; pmj::scratch_words(n, Variant::Pmj02Bn)];
+        let mut net = vec![[0u32; 2]; n];
         for i in 0..w * h {
             let (px, py) = (i % w, i / w);
             let pixel = [
@@ -424,7 +426,16 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
                     let seed = u64::from(hash32_pair(i as u32, (rep * 64 + si) as u32)) << 8
                         | (d as u64) << 4
                         | 1;
-                    pmj::fill(Variant::Pmj02Bn, seed, buf, &mut scratch).expect("power-of-two spp");
+                    pmj::fill(Variant::Pmj02Bn, seed, &mut net, &mut scratch)
+                        .expect("power-of-two spp");
+                    // Point k of two independently randomized nets still share structure
+                    // (their strata follow k's bits), which correlates the pixel position
+                    // with the light sample; a per-pixel, per-dimension shuffle of the
+                    // order keeps each set and removes that.
+                    let order = seed as u32 ^ (seed >> 32) as u32;
+                    for (k, b) in buf.iter_mut().enumerate() {
+                        *b = net[permutation_element(k as u32, n as u32, order) as usize];
+                    }
                 }
             }
             sampler

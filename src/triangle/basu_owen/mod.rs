@@ -26,8 +26,8 @@
 //! consecutive samples put exactly one point in each level-`k` cell.
 //!
 //! **When it pays:** under the seed's conditions (pbrt-v4-style shifted shared pmj02bn,
-//! 16 spp, MIS) it has 2.02 ± 0.08× less MSE than the square-root map in the report's
-//! scene, and 1.01 ± 0.03× against a fresh pmj02bn net per pixel;
+//! 16 spp, MIS) it has 1.73 ± 0.05× less MSE than the square-root map in the report's
+//! scene, and 0.95 ± 0.01× against a fresh pmj02bn net per pixel;
 //! [`light_choice`](crate::light_choice) decides per shading point (`docs/report.md`).
 //!
 //! # Example
