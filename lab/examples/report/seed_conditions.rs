@@ -405,6 +405,9 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
         let mut one = vec![0u32; n];
         let mut scratch = vec![0u32; pmj::scratch_words(n, Variant::Pmj02Bn)];
         let mut net = vec![[0u32; 2]; n];
+        // Per pixel: est[light][mis][method] and the hybrid's choice per light.
+        let mut est = vec![[[0.0f64; 3]; 2]; nl];
+        let mut choices: Vec<Option<Choice>> = vec![None; nl];
         for i in 0..w * h {
             let (px, py) = (i % w, i / w);
             let pixel = [
@@ -442,12 +445,11 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
                 .pixel_1d(pixel, DIM_LIGHT, n as u32)
                 .fill(&mut one)
                 .expect("n samples");
-            // est[light][mis][method]
-            let mut est = vec![[[0.0f64; 3]; 2]; nl];
+            est.iter_mut().for_each(|e| *e = [[0.0; 3]; 2]);
             // The hybrid's choice per pixel and light, made at the first sample's
             // shading point: switching inside a pixel would split both stratified sets
             // (it cost 10% on the lit ground's silhouette pixels in a quick run).
-            let mut choices: Vec<Option<Choice>> = vec![None; nl];
+            choices.iter_mut().for_each(|c| *c = None);
             for k in 0..n {
                 let [ux, uy] = dims[0][k];
                 let Some(hit) =
@@ -475,10 +477,12 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
                     );
                     let choice = *choices[li]
                         .get_or_insert_with(|| choose(tri, hit.x.f32(), hit.n.f32(), samples));
-                    let g = region_slot(refs[li][i].1);
-                    for slot in [0, g].into_iter().filter(|&g| g < 4).collect::<Vec<_>>() {
-                        o.chose_bo[li][slot][0] += u64::from(choice == Choice::BasuOwen);
-                        o.chose_bo[li][slot][1] += 1;
+                    let chose_bo = u64::from(choice == Choice::BasuOwen);
+                    for slot in [0, region_slot(refs[li][i].1)] {
+                        if let Some(c) = o.chose_bo[li].get_mut(slot) {
+                            c[0] += chose_bo;
+                            c[1] += 1;
+                        }
                     }
                     let hy = if choice == Choice::BasuOwen { bo } else { trad };
                     let bsdf = bsdf_sample(&scene, light, nrm, area, &hit, dims[2][k]);
