@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The npm package as a user meets it: builds the two wasm modules into package/,
-# `npm pack`s it, installs the tarball into an empty project, runs the golden-vector
-# tests there under node's test runner and type-checks a consumer with tsc.
+# `npm pack`s it, installs the tarball into an empty project, runs the golden-vector,
+# argument and contract tests there under node's test runner and type-checks a
+# consumer with tsc.
 #   bash platforms/npm/test.sh        (needs node >= 18, npm, the wasm32 target)
 # Last line: the pass/fail summary.
 set -euo pipefail
@@ -21,15 +22,17 @@ cd "$work/user"
 npm init -y >/dev/null
 # The consumer's only dependencies: the tarball, and the type checker for the .d.ts.
 npm install --silent --no-audit --no-fund "$work/$tarball" typescript@5.6.3 >/dev/null
-cp "$here/test/golden.test.mjs" "$here/test/consumer.mts" "$here/test/example.mjs" .
+cp "$here/test/golden.test.mjs" "$here/test/arguments.test.mjs" "$here/test/consumer.mts" \
+  "$here/test/example.mjs" .
 node example.mjs | sed 's/^/npm: example.mjs: /' || { echo "npm: FAIL docs/javascript.md's example"; exit 1; }
 status=0
-GOLDEN="$root/tests/golden/vectors.txt" node --test golden.test.mjs >node-test.log 2>&1 || status=1
+GOLDEN="$root/tests/golden/vectors.txt" node --test golden.test.mjs arguments.test.mjs \
+  >node-test.log 2>&1 || status=1
 grep -E '^# (tests|pass|fail)' node-test.log | sed 's/^/npm: node --test: /'
 [ $status = 0 ] || tail -40 node-test.log
 npx tsc --noEmit --strict --target es2022 --module nodenext --moduleResolution nodenext consumer.mts || status=1
 if [ $status = 0 ]; then
-  echo "npm: PASS (packed, installed, golden vectors under node --test, tsc --noEmit)"
+  echo "npm: PASS (packed, installed, golden vectors and argument checks under node --test, tsc --noEmit)"
 else
   echo "npm: FAIL"
   exit 1

@@ -1,6 +1,6 @@
 // The core module only (Basu–Owen sample and invert, under 1 KiB of wasm).
 import { instantiate } from './index.js';
-export { TrisampleError } from './index.js';
+export { TrisampleError, ErrorCode } from './index.js';
 
 /** Loads the core module: basuOwenSample(Slice) and basuOwenInvert(Slice) only. */
 export async function load(source) {

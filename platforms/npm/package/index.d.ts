@@ -1,8 +1,39 @@
 // Types for the npm package `trisample` (index.js; core.js exports the Core subset).
 
-/** Thrown for a code the wasm module returned (see `code`). */
+/**
+ * The codes of `TrisampleError`: the C library's `TRISAMPLE_ERROR_*` for the same cause
+ * (since 0.2; 0.1 had -1 .. -5). -3 LENGTH (a wrong array length: a barycentric triple
+ * not 3 words, vertices not 3 × 3 or 9 numbers, samples of a 2-D map not a multiple of
+ * 2, ...), -5 NOT_A_POINT (barycentric words not summing to 2^32), -6 NON_FINITE (a NaN
+ * or infinite vertex coordinate), -7 ZERO_LENGTH (a zero spherical vertex), -8
+ * INDEX_OVERFLOW (start + n > 2^32), -9 UNSUPPORTED_COUNT (pmj02: not a power of two in
+ * 1..=65536), -10 SCRATCH_TOO_SMALL and -11 NO_VALID_STRATUM (pmj02; never seen), -12
+ * INVALID_ARGUMENT (an argument outside its domain: a sample or index that is not an
+ * integer in 0..2^32, a count that is not a non-negative integer, a non-number, a seed
+ * outside 0..2^64, an unknown name or option). -1, -2 and -4 (NULL, alignment, overlap)
+ * cannot happen in JS.
+ */
+export declare const ErrorCode: {
+  readonly LENGTH: -3;
+  readonly NOT_A_POINT: -5;
+  readonly NON_FINITE: -6;
+  readonly ZERO_LENGTH: -7;
+  readonly INDEX_OVERFLOW: -8;
+  readonly UNSUPPORTED_COUNT: -9;
+  readonly SCRATCH_TOO_SMALL: -10;
+  readonly NO_VALID_STRATUM: -11;
+  readonly INVALID_ARGUMENT: -12;
+};
+
+/**
+ * Every error the package throws (for an argument the JS side refuses, the message names
+ * the function and the argument: "basuOwenSample: u must be an integer in 0..2^32, got
+ * 4294967296"). The only other errors are the engine's own, when it cannot allocate an
+ * output (a RangeError).
+ */
 export class TrisampleError extends Error {
-  /** -1 out of range, -2 invalid barycentric words, -3 non-finite vertex, -4 zero vertex, -5 generator refused. */
+  constructor(code: number, message?: string);
+  /** A value of `ErrorCode` (see there): the C library's code for the same cause. */
   readonly code: number;
 }
 
@@ -13,7 +44,7 @@ export type Vertices = Numbers | ArrayLike<ArrayLike<number>>;
 export type Mapping = 'basu-owen' | 'square-root' | 'low-distortion';
 export type Randomization = 'none' | 'cranley-patterson' | 'xor' | 'owen2' | 'owen4';
 export interface SequenceOptions {
-  /** First index (default 0). */
+  /** First index (default 0; start + n must not pass 2^32). */
   start?: number;
   randomization?: Randomization;
   /** The randomization's offset, mask or seed (a u32). */
@@ -68,7 +99,7 @@ export interface Trisample extends Core {
   vanDerCorput4(n: number, options?: SequenceOptions): Uint32Array;
   /** n points of Sobol′ (0, 2), 2 words each. */
   sobol02(n: number, options?: SequenceOptions): Uint32Array;
-  /** n (a power of two) pmj02 or pmj02bn points, 2 words each. */
+  /** n (a power of two in 1..=65536) pmj02 or pmj02bn points, 2 words each; seed in 0..2^64. */
   pmj02(n: number, options?: { seed?: bigint | number; blueNoise?: boolean }): Uint32Array;
   /** n outputs of PCG32 (O'Neill's pcg32, the crate's `Pcg32::new(seed, stream)`; stream defaults to 54). */
   pcg32(n: number, options?: { seed?: bigint | number; stream?: bigint | number }): Uint32Array;

@@ -1,5 +1,5 @@
 // Type-checked by platforms/npm/test.sh (`tsc --noEmit`): the declarations as a user sees them.
-import { load, TrisampleError, type Trisample } from 'trisample';
+import { load, ErrorCode, TrisampleError, type Trisample } from 'trisample';
 import { load as loadCore, type Core } from 'trisample/core';
 
 const ts: Trisample = await load();
@@ -11,5 +11,5 @@ const core: Core = await loadCore();
 try {
   core.basuOwenInvert([1, 2, 3]);
 } catch (e) {
-  if (e instanceof TrisampleError) console.log(e.code, bs.length, u, p.length);
+  if (e instanceof TrisampleError && e.code === ErrorCode.NOT_A_POINT) console.log(e.code, bs.length, u, p.length);
 }

@@ -1,10 +1,15 @@
 //! Every other family (the `full` feature).
 
-use super::{E_GENERATOR, E_INVALID, E_NON_FINITE, E_RANGE, E_ZERO, WORDS, map, words};
+use super::{
+    E_INDEX_OVERFLOW, E_INVALID_ARGUMENT, E_LENGTH, E_NO_VALID_STRATUM, E_NON_FINITE,
+    E_NOT_A_POINT, E_SCRATCH_TOO_SMALL, E_UNSUPPORTED_COUNT, E_ZERO_LENGTH, WORDS, map, words,
+};
+use trisample::generators::GeneratorError;
 use trisample::generators::Sequence;
 use trisample::generators::blue_noise::blue_noise_offset;
-use trisample::generators::pmj::{self, Variant};
+use trisample::generators::pmj::{self, PmjError, Variant};
 use trisample::generators::radical_inverse::{VanDerCorput2, VanDerCorput4};
+use trisample::generators::random::Pcg32;
 use trisample::generators::scramble::Randomization;
 use trisample::generators::sobol::Sobol02;
 use trisample::spherical::{SphericalTriangle, SphericalTriangleError};
@@ -43,7 +48,7 @@ pub extern "C" fn basu_owen_sample_64(inp: u32, n: u32, out: u32) -> i32 {
 pub extern "C" fn basu_owen_invert_64(inp: u32, n: u32, out: u32) -> i32 {
     map(inp, n, out, |w: [u32; 6]| {
         let b = Barycentric64::from_bits(join(w[0], w[1]), join(w[2], w[3]), join(w[4], w[5]))
-            .ok_or(E_INVALID)?;
+            .ok_or(E_NOT_A_POINT)?;
         Ok(split(basu_owen::invert_64(b)))
     })
 }
@@ -110,7 +115,7 @@ planar!(
 fn vertices(at: u32) -> Result<[[f32; 3]; 3], i32> {
     let at = at as usize;
     if at.checked_add(9).is_none_or(|end| end > WORDS) {
-        return Err(E_RANGE);
+        return Err(E_LENGTH);
     }
     let b = words();
     Ok(core::array::from_fn(|v| {
@@ -122,11 +127,26 @@ fn triangle(at: u32) -> Result<Triangle, i32> {
     Triangle::new(vertices(at)?).map_err(|_| E_NON_FINITE)
 }
 
-/// World-space triangle at `tri` (9 `f32`): its area, or `-1` for a non-finite vertex
-/// or an offset out of range.
+/// World-space triangle at `tri` (9 `f32`): its area (the library's `Triangle::area`)
+/// as one `f32` at `out`.
 #[unsafe(no_mangle)]
-pub extern "C" fn triangle_area(tri: u32) -> f32 {
-    triangle(tri).map_or(-1.0, |t| t.area())
+pub extern "C" fn triangle_area(tri: u32, out: u32) -> i32 {
+    let area = match triangle(tri) {
+        Ok(t) => t.area(),
+        Err(e) => return e,
+    };
+    store(out, area)
+}
+
+/// One `f32` at word `out`.
+fn store(out: u32, x: f32) -> i32 {
+    match region(out, 1) {
+        Some(o) => {
+            o.copy_from_slice(&[x.to_bits()]);
+            0
+        }
+        None => E_LENGTH,
+    }
 }
 
 /// World-space triangle at `tri`: `n` samples to `n` points (3 `f32`) with mapping
@@ -141,7 +161,7 @@ pub extern "C" fn triangle_sample(tri: u32, mapping: u32, inp: u32, n: u32, out:
         0 => map(inp, n, out, |[u]| Ok(bits(t.sample::<BasuOwen>(u)))),
         1 => map(inp, n, out, |u| Ok(bits(t.sample::<SquareRoot>(u)))),
         2 => map(inp, n, out, |u| Ok(bits(t.sample::<LowDistortion>(u)))),
-        _ => E_RANGE,
+        _ => E_INVALID_ARGUMENT,
     }
 }
 
@@ -162,7 +182,7 @@ pub extern "C" fn triangle_invert(tri: u32, mapping: u32, inp: u32, n: u32, out:
         2 => map(inp, n, out, |p: [u32; 3]| {
             Ok(t.invert::<LowDistortion>(p.map(f)))
         }),
-        _ => E_RANGE,
+        _ => E_INVALID_ARGUMENT,
     }
 }
 
@@ -170,14 +190,17 @@ fn spherical(at: u32) -> Result<SphericalTriangle, i32> {
     let [a, b, c] = vertices(at)?;
     SphericalTriangle::new(a, b, c).map_err(|e| match e {
         SphericalTriangleError::NonFinite => E_NON_FINITE,
-        SphericalTriangleError::ZeroLength => E_ZERO,
+        SphericalTriangleError::ZeroLength => E_ZERO_LENGTH,
     })
 }
 
-/// The solid angle of the spherical triangle at `tri`, or `-1` for invalid vertices.
+/// The solid angle of the spherical triangle at `tri`, as one `f32` at `out`.
 #[unsafe(no_mangle)]
-pub extern "C" fn spherical_solid_angle(tri: u32) -> f32 {
-    spherical(tri).map_or(-1.0, |t| t.solid_angle())
+pub extern "C" fn spherical_solid_angle(tri: u32, out: u32) -> i32 {
+    match spherical(tri) {
+        Ok(t) => store(out, t.solid_angle()),
+        Err(e) => e,
+    }
 }
 
 /// Spherical triangle at `tri`: `n` samples to `n` directions (3 `f32`); `basu_owen`
@@ -236,108 +259,108 @@ pub extern "C" fn van_der_corput(
     out: u32,
 ) -> i32 {
     let Some(r) = randomization(kind, parameter) else {
-        return E_RANGE;
+        return E_INVALID_ARGUMENT;
     };
     let Some(slice) = region(out, n as usize) else {
-        return E_RANGE;
+        return E_LENGTH;
     };
     let result = match base {
         2 => VanDerCorput2::randomized(r).fill(start, slice),
         4 => VanDerCorput4::randomized(r).fill(start, slice),
-        _ => return E_RANGE,
+        _ => return E_INVALID_ARGUMENT,
     };
-    if result.is_ok() { 0 } else { E_GENERATOR }
+    match result {
+        Ok(()) => 0,
+        Err(GeneratorError::IndexOverflow) => E_INDEX_OVERFLOW,
+        Err(_) => E_LENGTH,
+    }
 }
 
 /// Sobol′ (0, 2) points `start .. start + n` (2 words each) with a randomization.
 #[unsafe(no_mangle)]
 pub extern "C" fn sobol02(kind: u32, parameter: u32, start: u32, n: u32, out: u32) -> i32 {
     let Some(r) = randomization(kind, parameter) else {
-        return E_RANGE;
+        return E_INVALID_ARGUMENT;
     };
-    let s = Sobol02::randomized(r);
-    if u64::from(start) + u64::from(n) > 1 << 32 {
-        return E_GENERATOR;
-    }
     let Some(slice) = region(out, 2 * n as usize) else {
-        return E_RANGE;
+        return E_LENGTH;
     };
-    for (k, pair) in slice.chunks_exact_mut(2).enumerate() {
-        pair.copy_from_slice(&s.point(start + k as u32));
-    }
-    0
-}
-
-/// pmj02 (`blue_noise` 0) or pmj02bn: `n` points (2 words each; `n` a power of two, as
-/// many as the buffer holds) for the 64-bit seed `(seed_lo, seed_hi)`, with
-/// `scratch_words` of scratch at `scratch` (`pmj::scratch_words`).
-#[unsafe(no_mangle)]
-pub extern "C" fn pmj02(
-    blue_noise: u32,
-    seed_lo: u32,
-    seed_hi: u32,
-    n: u32,
-    out: u32,
-    scratch: u32,
-    scratch_words: u32,
-) -> i32 {
-    let variant = if blue_noise != 0 {
-        Variant::Pmj02Bn
-    } else {
-        Variant::Pmj02
-    };
-    let (o, s) = (out as usize, scratch as usize);
-    let (n2, sw) = (2 * n as usize, scratch_words as usize);
-    // The two regions must not overlap.
-    if o.checked_add(n2).is_none_or(|e| e > WORDS)
-        || s.checked_add(sw).is_none_or(|e| e > WORDS)
-        || (o < s + sw && s < o + n2)
-    {
-        return E_RANGE;
-    }
-    let b = words();
-    let (first, second) = b.split_at_mut(o.max(s));
-    let (out_words, scratch_words) = if o < s {
-        (&mut first[o..o + n2], &mut second[..sw])
-    } else {
-        (&mut second[..n2], &mut first[s..s + sw])
-    };
-    // Points as pairs: the buffer's words two at a time.
-    let (pairs, _) = out_words.as_chunks_mut::<2>();
-    match pmj::fill(variant, join(seed_hi, seed_lo), pairs, scratch_words) {
+    let (pairs, _) = slice.as_chunks_mut::<2>();
+    match Sobol02::randomized(r).fill(start, pairs) {
         Ok(()) => 0,
-        Err(_) => E_GENERATOR,
+        Err(GeneratorError::IndexOverflow) => E_INDEX_OVERFLOW,
+        Err(_) => E_LENGTH,
     }
 }
 
-/// The scratch words `pmj02` needs for `n` points (0 for an unsupported count).
+/// Words of the pmj02 region: the largest count's points (2 words each), then its
+/// pmj02bn scratch (the larger variant's), both from the library's limits.
+const PMJ_WORDS: usize = 2 * pmj::MAX_COUNT + pmj::scratch_words(pmj::MAX_COUNT, Variant::Pmj02Bn);
+
+/// The pmj02 region (points, then scratch), apart from the buffer so that every count
+/// the library supports fits: 231,424 words (904 KiB) at 65,536 points.
+static mut PMJ: [u32; PMJ_WORDS] = [0; PMJ_WORDS];
+
+/// The byte address of the pmj02 region, where [`pmj02`] leaves its points.
 #[unsafe(no_mangle)]
-pub extern "C" fn pmj02_scratch_words(blue_noise: u32, n: u32) -> u32 {
+pub extern "C" fn pmj02_points() -> u32 {
+    (&raw const PMJ) as u32
+}
+
+/// pmj02 (`blue_noise` 0) or pmj02bn: the first `n` points for the 64-bit seed
+/// `(seed_lo, seed_hi)` into the pmj02 region ([`pmj02_points`], 2 words each), its
+/// scratch after them. Errors are the library's: [`E_UNSUPPORTED_COUNT`] unless `n` is
+/// a power of two in `1..=65536`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pmj02(blue_noise: u32, seed_lo: u32, seed_hi: u32, n: u32) -> i32 {
     let variant = if blue_noise != 0 {
         Variant::Pmj02Bn
     } else {
         Variant::Pmj02
     };
-    pmj::scratch_words(n as usize, variant) as u32
+    let n = n as usize;
+    if n > pmj::MAX_COUNT {
+        return E_UNSUPPORTED_COUNT;
+    }
+    // SAFETY: wasm32 without threads runs one export at a time, and no export keeps a
+    // reference past its return, so this is the only live reference.
+    #[allow(clippy::deref_addrof)]
+    let region = unsafe { &mut *(&raw mut PMJ) };
+    let (points, scratch) = region.split_at_mut(2 * n);
+    let (pairs, _) = points.as_chunks_mut::<2>();
+    match pmj::fill(variant, join(seed_hi, seed_lo), pairs, scratch) {
+        Ok(()) => 0,
+        Err(PmjError::UnsupportedCount(_)) => E_UNSUPPORTED_COUNT,
+        Err(PmjError::ScratchTooSmall { .. }) => E_SCRATCH_TOO_SMALL,
+        Err(PmjError::NoValidStratum { .. }) => E_NO_VALID_STRATUM,
+    }
 }
 
-/// `n` outputs of `Pcg32::new(seed, stream)` (each a (high, low) word pair) to `out`.
+/// The generator behind [`pcg32_seed`] and [`pcg32_next`], kept between calls so that
+/// a batch split into chunks is one stream.
+static mut PCG: Pcg32 = Pcg32::new(0, 54);
+
+/// Restarts the generator as `Pcg32::new(seed, stream)` (each a (high, low) pair).
 #[unsafe(no_mangle)]
-pub extern "C" fn pcg32(
-    seed_hi: u32,
-    seed_lo: u32,
-    stream_hi: u32,
-    stream_lo: u32,
-    n: u32,
-    out: u32,
-) -> i32 {
-    let mut rng = trisample::generators::random::Pcg32::new(
-        join(seed_hi, seed_lo),
-        join(stream_hi, stream_lo),
-    );
+pub extern "C" fn pcg32_seed(seed_hi: u32, seed_lo: u32, stream_hi: u32, stream_lo: u32) {
+    // SAFETY: one export at a time (see `words`); no reference outlives the call.
+    unsafe {
+        (&raw mut PCG).write(Pcg32::new(
+            join(seed_hi, seed_lo),
+            join(stream_hi, stream_lo),
+        ));
+    }
+}
+
+/// The generator's next `n` outputs to `out`.
+#[unsafe(no_mangle)]
+pub extern "C" fn pcg32_next(n: u32, out: u32) -> i32 {
     let Some(slice) = region(out, n as usize) else {
-        return E_RANGE;
+        return E_LENGTH;
     };
+    // SAFETY: as in `pcg32_seed`.
+    #[allow(clippy::deref_addrof)]
+    let rng = unsafe { &mut *(&raw mut PCG) };
     for o in slice {
         *o = rng.next_u32();
     }

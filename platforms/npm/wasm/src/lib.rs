@@ -3,13 +3,17 @@
 //! No allocator: the module reserves one buffer of [`WORDS`] 32-bit words in its linear
 //! memory ([`buffer`] gives its byte address). Every export takes *word offsets into
 //! that buffer* and counts, never raw pointers, and checks them: a range past the end
-//! is the error [`E_RANGE`], not a write outside the buffer. `f32` values are stored as
+//! is the error [`E_LENGTH`], not a write outside the buffer. `f32` values are stored as
 //! their bits. `index.js` places inputs, calls, and reads the outputs back.
 //!
-//! Return values: `0` on success, or a negative error code:
-//! [`E_RANGE`], [`E_INVALID`] (a barycentric triple whose raw words do not sum to
-//! `2^32`), [`E_NON_FINITE`] (a vertex coordinate NaN or ±∞), [`E_ZERO`] (a zero
-//! spherical vertex), [`E_GENERATOR`] (a generator refused the request).
+//! Return values: `0` on success, or a negative error code, the C library's
+//! (`platforms/c/include/trisample.h`, `TRISAMPLE_ERROR_*`) for the same cause:
+//! [`E_LENGTH`] (an offset or count past the buffer), [`E_NOT_A_POINT`] (a barycentric
+//! triple whose raw words do not sum to `2^32`), [`E_NON_FINITE`] (a vertex coordinate
+//! NaN or ±∞), [`E_ZERO_LENGTH`] (a zero spherical vertex), [`E_INDEX_OVERFLOW`] (indices
+//! past `2^32 - 1`), [`E_UNSUPPORTED_COUNT`], [`E_SCRATCH_TOO_SMALL`] and
+//! [`E_NO_VALID_STRATUM`] (pmj02), [`E_INVALID_ARGUMENT`] (an unknown mapping,
+//! randomization or base).
 #![no_std]
 #![deny(missing_docs)]
 
@@ -17,16 +21,26 @@ use trisample::{Barycentric, basu_owen};
 
 /// Words in the reserved buffer (256 KiB).
 pub const WORDS: usize = 1 << 16;
-/// An offset or count runs past the end of the buffer.
-pub const E_RANGE: i32 = -1;
-/// A barycentric triple's raw words do not add up to exactly `2^32`.
-pub const E_INVALID: i32 = -2;
-/// A vertex coordinate is NaN or infinite.
-pub const E_NON_FINITE: i32 = -3;
-/// A spherical vertex is the zero vector.
-pub const E_ZERO: i32 = -4;
-/// A generator refused the request (count, index range or scratch size).
-pub const E_GENERATOR: i32 = -5;
+/// An offset or count runs past the end of the buffer (`TRISAMPLE_ERROR_LENGTH`).
+pub const E_LENGTH: i32 = -3;
+/// A barycentric triple's raw words do not add up to exactly `2^32`
+/// (`TRISAMPLE_ERROR_NOT_A_POINT`).
+pub const E_NOT_A_POINT: i32 = -5;
+/// A vertex coordinate is NaN or infinite (`TRISAMPLE_ERROR_NON_FINITE`).
+pub const E_NON_FINITE: i32 = -6;
+/// A spherical vertex is the zero vector (`TRISAMPLE_ERROR_ZERO_LENGTH`).
+pub const E_ZERO_LENGTH: i32 = -7;
+/// The indices run past `2^32 - 1` (`TRISAMPLE_ERROR_INDEX_OVERFLOW`).
+pub const E_INDEX_OVERFLOW: i32 = -8;
+/// pmj02: not a power of two in `1..=65536` (`TRISAMPLE_ERROR_UNSUPPORTED_COUNT`).
+pub const E_UNSUPPORTED_COUNT: i32 = -9;
+/// pmj02: too little scratch (`TRISAMPLE_ERROR_SCRATCH_TOO_SMALL`; never, the module
+/// reserves the largest).
+pub const E_SCRATCH_TOO_SMALL: i32 = -10;
+/// pmj02: no valid stratum (`TRISAMPLE_ERROR_NO_VALID_STRATUM`; never seen).
+pub const E_NO_VALID_STRATUM: i32 = -11;
+/// An unknown mapping, randomization kind or base (`TRISAMPLE_ERROR_INVALID_ARGUMENT`).
+pub const E_INVALID_ARGUMENT: i32 = -12;
 
 static mut BUFFER: [u32; WORDS] = [0; WORDS];
 
@@ -64,7 +78,7 @@ fn map<const I: usize, const O: usize>(
     // In u64 nothing overflows: offsets and counts are u32, widths at most 9.
     let end = |start: u32, width: usize| u64::from(start) + u64::from(n) * width as u64;
     if end(inp, I) > WORDS as u64 || end(out, O) > WORDS as u64 {
-        return E_RANGE;
+        return E_LENGTH;
     }
     let (inp, n, out) = (inp as usize, n as usize, out as usize);
     let base = (&raw mut BUFFER).cast::<u32>();
@@ -87,7 +101,7 @@ fn map<const I: usize, const O: usize>(
 
 #[cfg(feature = "full")]
 fn barycentric(w: [u32; 3]) -> Result<Barycentric, i32> {
-    Barycentric::from_bits(w[0], w[1], w[2]).ok_or(E_INVALID)
+    Barycentric::from_bits(w[0], w[1], w[2]).ok_or(E_NOT_A_POINT)
 }
 
 /// Whether `n` items of `width` words from word `start` fit in the buffer (in u64,
@@ -101,7 +115,7 @@ fn fits(start: u32, n: u32, width: u64) -> bool {
 #[unsafe(no_mangle)]
 pub extern "C" fn basu_owen_sample(inp: u32, n: u32, out: u32) -> i32 {
     if !fits(inp, n, 1) || !fits(out, n, 3) {
-        return E_RANGE;
+        return E_LENGTH;
     }
     let base = (&raw mut BUFFER).cast::<u32>();
     for k in 0..n as usize {
@@ -118,12 +132,12 @@ pub extern "C" fn basu_owen_sample(inp: u32, n: u32, out: u32) -> i32 {
 }
 
 /// `basu_owen::invert`: `n` raw triples at `inp` to `n` samples at `out`;
-/// [`E_INVALID`] at the first triple whose words do not sum to `2^32` (the samples
+/// [`E_NOT_A_POINT`] at the first triple whose words do not sum to `2^32` (the samples
 /// before it are written).
 #[unsafe(no_mangle)]
 pub extern "C" fn basu_owen_invert(inp: u32, n: u32, out: u32) -> i32 {
     if !fits(inp, n, 3) || !fits(out, n, 1) {
-        return E_RANGE;
+        return E_LENGTH;
     }
     let base = (&raw mut BUFFER).cast::<u32>();
     for k in 0..n as usize {
@@ -131,7 +145,7 @@ pub extern "C" fn basu_owen_invert(inp: u32, n: u32, out: u32) -> i32 {
         unsafe {
             let i = base.add(inp as usize + 3 * k);
             let Some(b) = Barycentric::from_bits(i.read(), i.add(1).read(), i.add(2).read()) else {
-                return E_INVALID;
+                return E_NOT_A_POINT;
             };
             base.add(out as usize + k).write(basu_owen::invert(b));
         }
