@@ -1,0 +1,140 @@
+// The contract suite (tests/contract/README.md) on the installed package: every case of
+// cases.txt (CONTRACT names the file) whose op npm has runs and must give the expected
+// outcome; the others are skipped as "not applicable" and counted. Run by
+// platforms/npm/test.sh under `node --test`.
+//
+// npm is a dynamic surface: every token reaches the function as a user would pass it
+// (integers and floats as numbers, `nan`/`inf`/`-inf` as NaN/±Infinity, bare words as
+// strings), so no case is skipped for its argument types. An expected `error KIND` is a
+// TrisampleError whose code is the C code of KIND (invalid_argument: -12, the package's
+// documented rule for refused arguments).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { load, TrisampleError } from 'trisample';
+
+const CODES = {
+  null: -1, alignment: -2, length: -3, overlap: -4, not_a_point: -5, non_finite: -6,
+  zero_length: -7, index_overflow: -8, unsupported_count: -9, scratch_too_small: -10,
+  no_valid_stratum: -11, invalid_argument: -12,
+};
+
+/** A token as a user would pass it to a JS function. */
+function token(t) {
+  if (t === 'nan') return NaN;
+  if (t === 'inf' || t === '+inf') return Infinity;
+  if (t === '-inf') return -Infinity;
+  if (/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(t)) return Number(t);
+  return t; // a bare word
+}
+const number = (t, what) => {
+  const x = token(t);
+  if (typeof x !== 'number') throw new Error(`${what}: not a number: ${t}`);
+  return x;
+};
+
+/** cases.txt as [{ line, id, op, args, expect }] (throws on a malformed line). */
+function parse(text) {
+  const cases = [];
+  const ids = new Set();
+  text.split('\n').forEach((raw, k) => {
+    const line = raw.replace(/#.*/, '').trim();
+    if (!line) return;
+    const fields = line.split(' | ').map((f) => f.trim());
+    if (fields.length !== 4) throw new Error(`cases.txt line ${k + 1}: ${fields.length} fields, not 4: ${raw}`);
+    const [id, op, args, expect] = fields;
+    if (!/^[a-z0-9-]+$/.test(id)) throw new Error(`cases.txt line ${k + 1}: bad id ${id}`);
+    if (ids.has(id)) throw new Error(`cases.txt line ${k + 1}: duplicate id ${id}`);
+    ids.add(id);
+    const [kind, ...rest] = expect.split(/\s+/);
+    let e;
+    if (kind === 'error' && rest.length === 1 && rest[0] in CODES) e = { kind, code: CODES[rest[0]], name: rest[0] };
+    else if (kind === 'words' && rest.length > 0) e = { kind, words: rest.map((w) => number(w, id)) };
+    else if (kind === 'value' && rest.length === 3 && rest[1] === 'rel') {
+      e = { kind, value: number(rest[0], id), rel: number(rest[2], id) };
+    } else if (kind === 'count' && rest.length === 1) e = { kind, count: number(rest[0], id) };
+    else if (kind === 'choice' && rest.length === 1) e = { kind, choice: rest[0] };
+    else throw new Error(`cases.txt line ${k + 1}: bad expect: ${expect}`);
+    cases.push({ line: k + 1, id, op, args: args === '' ? [] : args.split(/\s+/).map(token), expect: e });
+  });
+  return cases;
+}
+
+const ts = await load();
+const words = (a) => [...a];
+
+// Every op npm has: the call, and what it yields (words, a value or a count of items).
+// Scalar arguments are passed positionally (a missing one is undefined), arrays whole.
+const OPS = {
+  basu_owen_sample: (a) => words(ts.basuOwenSample(...a)),
+  basu_owen_invert: (b) => [ts.basuOwenInvert(b)],
+  triangle_area: (v) => ts.triangleArea(v),
+  triangle_roundtrip: (a) => {
+    // The triangle's own Basu–Owen sample of u, inverted: 9 floats, then u.
+    const v = a.slice(0, -1), u = a.at(-1);
+    return words(ts.triangleInvert(v, ts.triangleSample(v, [u])));
+  },
+  spherical_solid_angle: (v) => ts.sphericalSolidAngle(v),
+  van_der_corput4: ([n]) => ({ count: ts.vanDerCorput4(n).length }),
+  sobol02: ([n]) => ({ count: ts.sobol02(n).length / 2 }),
+  pmj02: ([n]) => ({ count: ts.pmj02(n).length / 2 }),
+};
+// The ops npm does not have (the contract's README): skipped, counted.
+const ABSENT = {
+  fixed_triangle_area: 'npm has no fixed-point (i32) triangle',
+  light_choice: 'npm has no light_choice',
+};
+
+function check(c) {
+  const run = () => OPS[c.op](c.args);
+  const e = c.expect;
+  if (e.kind === 'error') {
+    assert.throws(run, (err) => {
+      assert.ok(err instanceof TrisampleError, `${c.id}: a TrisampleError, got ${err}`);
+      assert.equal(err.code, e.code, `${c.id}: code of "${err.message}" (expected ${e.name})`);
+      return true;
+    });
+    return;
+  }
+  const got = run();
+  if (e.kind === 'words') assert.deepEqual(got, e.words, c.id);
+  else if (e.kind === 'value') {
+    assert.equal(typeof got, 'number', `${c.id}: a value`);
+    if (Number.isNaN(e.value)) assert.ok(Number.isNaN(got), `${c.id}: NaN, got ${got}`);
+    else if (!Number.isFinite(e.value)) assert.equal(got, e.value, c.id);
+    else {
+      assert.ok(Math.abs(got - e.value) <= e.rel * Math.abs(e.value),
+        `${c.id}: ${got} not within ${e.rel} (relative) of ${e.value}`);
+    }
+  } else if (e.kind === 'count') assert.equal(got.count, e.count, c.id);
+  else assert.fail(`${c.id}: npm's ${c.op} cannot give ${e.kind}`);
+}
+
+const file = process.env.CONTRACT;
+assert.ok(file, 'CONTRACT names tests/contract/cases.txt');
+const cases = parse(readFileSync(file, 'utf8'));
+const applied = new Map(Object.keys(OPS).map((op) => [op, 0]));
+const notApplicable = new Map();
+
+for (const c of cases) {
+  if (c.op in OPS) {
+    applied.set(c.op, applied.get(c.op) + 1);
+    test(`${c.id} (line ${c.line}: ${c.op})`, () => check(c));
+  } else {
+    const why = ABSENT[c.op] ?? `npm has no op ${c.op}`;
+    notApplicable.set(c.op, (notApplicable.get(c.op) ?? 0) + 1);
+    test(`${c.id} (line ${c.line}: ${c.op})`, { skip: `not applicable: ${why}` }, () => {});
+  }
+}
+
+test('contract: every op npm has ran (not vacuous), and the count of what did not apply', (t) => {
+  const total = [...applied.values()].reduce((a, b) => a + b, 0);
+  const na = [...notApplicable.values()].reduce((a, b) => a + b, 0);
+  t.diagnostic(`contract: ${cases.length} cases, ${total} applied, ${na} not applicable ` +
+    `(${[...notApplicable].map(([op, n]) => `${op} ${n}`).join(', ') || 'none'})`);
+  t.diagnostic(`contract: applied by op: ${[...applied].map(([op, n]) => `${op} ${n}`).join(', ')}`);
+  for (const [op, n] of applied) assert.ok(n > 0, `no case of ${op} in ${file}`);
+  for (const op of notApplicable.keys()) {
+    assert.ok(op in ABSENT, `cases.txt has op ${op}, which this runner does not know: add it to OPS or ABSENT`);
+  }
+});
