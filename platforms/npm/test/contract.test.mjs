@@ -40,7 +40,8 @@ function parse(text) {
   text.split('\n').forEach((raw, k) => {
     const line = raw.replace(/#.*/, '').trim();
     if (!line) return;
-    const fields = line.split(' | ').map((f) => f.trim());
+    // Fields are separated by `|` (no token holds one); an empty args field is no args.
+    const fields = line.split('|').map((f) => f.trim());
     if (fields.length !== 4) throw new Error(`cases.txt line ${k + 1}: ${fields.length} fields, not 4: ${raw}`);
     const [id, op, args, expect] = fields;
     if (!/^[a-z0-9-]+$/.test(id)) throw new Error(`cases.txt line ${k + 1}: bad id ${id}`);
