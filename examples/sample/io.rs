@@ -1,46 +1,99 @@
 //! Line-oriented input and exact decimal input/output shared by the subcommands.
 
-use std::fmt;
 use std::io::{BufRead, BufWriter, Write};
 
-/// An input problem, reported as `line N: message`.
+/// Why a command failed after its command line was accepted.
 #[derive(Debug)]
-pub struct LineError {
-    pub line: usize,
-    pub message: String,
+pub enum Failure {
+    /// A bad input (a stdin line, the OBJ file, ...): the message names it; status 1.
+    Input(String),
+    /// Writing standard output failed: quiet status 0 for a closed pipe (the reader
+    /// has gone, as for `yes | head`), one line naming the output and status 1 otherwise.
+    Output(std::io::Error),
 }
 
-impl fmt::Display for LineError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.line == 0 {
-            write!(f, "{}", self.message)
-        } else {
-            write!(f, "line {}: {}", self.line, self.message)
-        }
+impl From<std::io::Error> for Failure {
+    fn from(e: std::io::Error) -> Self {
+        Failure::Output(e)
     }
+}
+
+/// A failure of one input line: its problem, or a failed write of its output.
+#[derive(Debug)]
+pub enum LineFail {
+    Bad(String),
+    Write(std::io::Error),
+}
+
+impl From<String> for LineFail {
+    fn from(message: String) -> Self {
+        LineFail::Bad(message)
+    }
+}
+
+impl From<std::io::Error> for LineFail {
+    fn from(e: std::io::Error) -> Self {
+        LineFail::Write(e)
+    }
+}
+
+/// Buffered standard output. Nothing in the tool writes to stdout any other way (no
+/// `print!`, which panics when the write fails).
+pub fn stdout() -> BufWriter<std::io::StdoutLock<'static>> {
+    BufWriter::with_capacity(1 << 16, std::io::stdout().lock())
+}
+
+/// Writes `text` and a newline to stdout (the usage texts).
+pub fn print_text(text: &str) -> Result<(), Failure> {
+    let mut out = stdout();
+    writeln!(out, "{text}")?;
+    out.flush()?;
+    Ok(())
+}
+
+/// An io error's description without Rust's ` (os error N)` suffix:
+/// `No space left on device`.
+pub fn describe(e: &std::io::Error) -> String {
+    let text = e.to_string();
+    match text.rfind(" (os error ") {
+        Some(at) if text.ends_with(')') => text[..at].to_string(),
+        _ => text,
+    }
+}
+
+/// Writes one line to stderr; a failure to do so is ignored (there is nowhere left to
+/// report it), so this never panics as `eprintln!` would.
+pub fn eprint_line(message: &str) {
+    let _ = writeln!(std::io::stderr().lock(), "{message}");
 }
 
 /// Run `per_line` over every stdin line (1-based numbers), writing its output to stdout.
-/// Stops at the first error.
+/// Stops at the first error. A bad line is reported as `line N: problem`, after the
+/// output of the lines before it has been written; a failed write is an output failure,
+/// which names no line.
 pub fn for_each_line(
-    mut per_line: impl FnMut(&str, &mut dyn Write) -> Result<(), String>,
-) -> Result<(), LineError> {
+    mut per_line: impl FnMut(&str, &mut dyn Write) -> Result<(), LineFail>,
+) -> Result<(), Failure> {
     let stdin = std::io::stdin().lock();
-    let mut out = BufWriter::new(std::io::stdout().lock());
+    let mut out = stdout();
     for (i, line) in stdin.lines().enumerate() {
-        let line = line.map_err(|e| LineError {
-            line: i + 1,
-            message: format!("cannot read input: {e}"),
-        })?;
-        per_line(line.trim(), &mut out).map_err(|message| LineError {
-            line: i + 1,
-            message,
-        })?;
+        let result = match line {
+            Ok(line) => per_line(line.trim(), &mut out),
+            Err(e) => Err(LineFail::Bad(format!("cannot read input: {e}"))),
+        };
+        match result {
+            Ok(()) => {}
+            Err(LineFail::Write(e)) => return Err(Failure::Output(e)),
+            Err(LineFail::Bad(message)) => {
+                // Had the earlier output not been buffered, its failure would have come
+                // first: deliver it before the input error.
+                out.flush()?;
+                return Err(Failure::Input(format!("line {}: {message}", i + 1)));
+            }
+        }
     }
-    out.flush().map_err(|e| LineError {
-        line: 0,
-        message: format!("cannot write output: {e}"),
-    })
+    out.flush()?;
+    Ok(())
 }
 
 /// Split a line into exactly `n` whitespace-separated fields.

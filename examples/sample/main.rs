@@ -15,6 +15,11 @@
 //! tool with `line N: <problem>` on stderr and exit status 1. A usage error names what
 //! was wrong (and what was expected) on stderr and exits with status 2; `--help` (or
 //! `-h`) on any command prints its usage to stdout and exits with 0.
+//! Output is streamed (memory does not grow with `--count` or the input). A closed
+//! stdout (the reader has gone, as in `sample ... | head`) ends the tool quietly with
+//! status 0; any other write error prints `sample: error writing to standard output:
+//! <reason>` and exits with 1. Nothing prints with `print!`/`eprint!`, which panic when
+//! the write fails.
 //! Fixed-point values are printed as exact decimals (a 0.32 value has at most 32
 //! fractional digits), so the output can be parsed back without loss.
 
@@ -77,8 +82,35 @@ fn is_help(arg: &str) -> bool {
 
 /// A usage error: what was wrong, then where to read the usage; exit status 2.
 fn usage_error(message: &str, help: &str) -> ExitCode {
-    eprintln!("{message}\nrun `{help}` for the usage");
+    io::eprint_line(&format!("{message}\nrun `{help}` for the usage"));
     ExitCode::from(2)
+}
+
+/// The exit of a failed run: status 1 with its message, or a quiet 0 when stdout was
+/// closed by its reader.
+fn failure(f: io::Failure) -> ExitCode {
+    match f {
+        io::Failure::Output(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        io::Failure::Output(e) => {
+            io::eprint_line(&format!(
+                "sample: error writing to standard output: {}",
+                io::describe(&e)
+            ));
+            ExitCode::from(1)
+        }
+        io::Failure::Input(message) => {
+            io::eprint_line(&message);
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// Prints a usage text to stdout: status 0, or the write error's.
+fn help(text: &str) -> ExitCode {
+    match io::print_text(text) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(f) => failure(f),
+    }
 }
 
 fn main() -> ExitCode {
@@ -94,14 +126,10 @@ fn main() -> ExitCode {
                 "sample --help",
             );
         }
-        ["help" | "--help" | "-h", ..] => {
-            println!("{USAGE}");
-            return ExitCode::SUCCESS;
-        }
+        ["help" | "--help" | "-h", ..] => return help(USAGE),
         [command @ ("map" | "invert"), rest @ ..] => {
             if rest.iter().any(|a| is_help(a)) || rest == ["help"] {
-                println!("{USAGE}");
-                return ExitCode::SUCCESS;
+                return help(USAGE);
             }
             match map_or_invert(command, rest) {
                 Ok(result) => result,
@@ -117,12 +145,11 @@ fn main() -> ExitCode {
         },
         ["mesh", rest @ ..] => {
             if rest.iter().any(|a| is_help(a)) || rest == ["help"] {
-                println!("{}", mesh_cmd::USAGE);
-                return ExitCode::SUCCESS;
+                return help(mesh_cmd::USAGE);
             }
             match mesh_cmd::run(rest) {
                 Ok(()) => Ok(()),
-                Err(mesh_cmd::Error::Run(message)) => Err(io::LineError { line: 0, message }),
+                Err(mesh_cmd::Error::Run(f)) => Err(f),
                 Err(mesh_cmd::Error::Usage(message)) => {
                     return usage_error(&format!("mesh: {message}"), "sample mesh --help");
                 }
@@ -130,14 +157,15 @@ fn main() -> ExitCode {
         }
         ["throughput", rest @ ..] => {
             if rest.iter().any(|a| is_help(a)) || rest == ["help"] {
-                println!("{}", throughput_cmd::USAGE);
-                return ExitCode::SUCCESS;
+                return help(throughput_cmd::USAGE);
             }
-            // Every error of `throughput` is about its arguments: a usage error.
-            if let Err(e) = throughput_cmd::run(rest) {
-                return usage_error(&e.to_string(), "sample throughput --help");
+            match throughput_cmd::run(rest) {
+                Ok(()) => Ok(()),
+                Err(throughput_cmd::Error::Run(f)) => Err(f),
+                Err(throughput_cmd::Error::Usage(message)) => {
+                    return usage_error(&message, "sample throughput --help");
+                }
             }
-            Ok(())
         }
         [other, ..] => {
             return usage_error(
@@ -151,15 +179,12 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("{e}");
-            ExitCode::from(1)
-        }
+        Err(f) => failure(f),
     }
 }
 
 /// `map`/`invert` with what follows: runs the command, or returns the usage error's exit.
-fn map_or_invert(command: &str, rest: &[&str]) -> Result<Result<(), io::LineError>, ExitCode> {
+fn map_or_invert(command: &str, rest: &[&str]) -> Result<Result<(), io::Failure>, ExitCode> {
     let help = format!("sample {command} --help");
     let expected = MAPPINGS.join(", ");
     let Some((&mapping, options)) = rest.split_first() else {

@@ -2,7 +2,7 @@
 //! `spherical-basu-owen`.
 
 use crate::io::{
-    LineError, exact_decimal_u0f32, fields, for_each_line, parse_barycentric_line,
+    Failure, LineFail, exact_decimal_u0f32, fields, for_each_line, parse_barycentric_line,
     parse_finite_f32, parse_u32,
 };
 use trisample::spherical::SphericalTriangle;
@@ -30,20 +30,22 @@ fn parse_pair(line: &str) -> Result<[u32; 2], String> {
 }
 
 /// `u0 u1` per line → `b0 b1 b2` (exact decimals).
-pub fn map_planar(m: &Planar) -> Result<(), LineError> {
+pub fn map_planar(m: &Planar) -> Result<(), Failure> {
     for_each_line(|line, out| {
         let [b0, b1, b2] = (m.sample)(parse_pair(line)?)
             .to_bits()
             .map(exact_decimal_u0f32);
-        writeln!(out, "{b0} {b1} {b2}").map_err(|e| e.to_string())
+        writeln!(out, "{b0} {b1} {b2}")?;
+        Ok(())
     })
 }
 
 /// `b0 b1 b2` per line (decimals summing to exactly 1) → `u0 u1`.
-pub fn invert_planar(m: &Planar) -> Result<(), LineError> {
+pub fn invert_planar(m: &Planar) -> Result<(), Failure> {
     for_each_line(|line, out| {
         let [u0, u1] = (m.invert)(parse_barycentric_line(line)?);
-        writeln!(out, "{u0} {u1}").map_err(|e| e.to_string())
+        writeln!(out, "{u0} {u1}")?;
+        Ok(())
     })
 }
 
@@ -59,9 +61,10 @@ pub fn parse_triangle(arg: &str) -> Result<SphericalTriangle, String> {
         .map_err(|e| format!("--tri: {e}"))
 }
 
-fn write_direction(out: &mut dyn std::io::Write, w: [f32; 3]) -> Result<(), String> {
+fn write_direction(out: &mut dyn std::io::Write, w: [f32; 3]) -> Result<(), LineFail> {
     // `{}` on f32 prints the shortest decimal that parses back to the same f32.
-    writeln!(out, "{} {} {}", w[0], w[1], w[2]).map_err(|e| e.to_string())
+    writeln!(out, "{} {} {}", w[0], w[1], w[2])?;
+    Ok(())
 }
 
 fn parse_direction(line: &str) -> Result<[f32; 3], String> {
@@ -78,20 +81,21 @@ fn parse_direction(line: &str) -> Result<[f32; 3], String> {
 }
 
 /// `u0 u1` u32 pairs per line (read as `f32` by `sample_to_f32`) → `x y z`.
-pub fn map_spherical(t: &SphericalTriangle) -> Result<(), LineError> {
+pub fn map_spherical(t: &SphericalTriangle) -> Result<(), Failure> {
     for_each_line(|line, out| write_direction(out, t.sample(parse_pair(line)?.map(sample_to_f32))))
 }
 
 /// `x y z` per line → `u0 u1` as u32 (`sample_from_f32` of the inverse).
-pub fn invert_spherical(t: &SphericalTriangle) -> Result<(), LineError> {
+pub fn invert_spherical(t: &SphericalTriangle) -> Result<(), Failure> {
     for_each_line(|line, out| {
         let [u0, u1] = t.invert(parse_direction(line)?).map(sample_from_f32);
-        writeln!(out, "{u0} {u1}").map_err(|e| e.to_string())
+        writeln!(out, "{u0} {u1}")?;
+        Ok(())
     })
 }
 
 /// One u32 per line → `x y z`.
-pub fn map_spherical_basu_owen(t: &SphericalTriangle) -> Result<(), LineError> {
+pub fn map_spherical_basu_owen(t: &SphericalTriangle) -> Result<(), Failure> {
     for_each_line(|line, out| {
         let u = parse_u32(fields(line, 1)?[0])?;
         write_direction(out, t.sample_basu_owen(u))
@@ -99,9 +103,10 @@ pub fn map_spherical_basu_owen(t: &SphericalTriangle) -> Result<(), LineError> {
 }
 
 /// `x y z` per line → the u32 sample.
-pub fn invert_spherical_basu_owen(t: &SphericalTriangle) -> Result<(), LineError> {
+pub fn invert_spherical_basu_owen(t: &SphericalTriangle) -> Result<(), Failure> {
     for_each_line(|line, out| {
         let u = t.invert_basu_owen(parse_direction(line)?);
-        writeln!(out, "{u}").map_err(|e| e.to_string())
+        writeln!(out, "{u}")?;
+        Ok(())
     })
 }

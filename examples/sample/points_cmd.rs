@@ -2,7 +2,7 @@
 //! points, one per line, as `set index u` (1-D) or `set index u0 u1` (2-D) with raw
 //! u32 values, or `set index b0 b1 b2` (exact decimals) for the lattice.
 
-use crate::io::{LineError, exact_decimal_u0f32};
+use crate::io::{Failure, exact_decimal_u0f32};
 use std::io::{BufWriter, Write};
 use trisample::generators::blue_noise::blue_noise_offset;
 use trisample::generators::lattice::RotatedLattice;
@@ -48,10 +48,10 @@ pub const GENERATORS: &[&str] = &[
 /// (`--cp`, `--xor`, `--owen2`, `--owen4`) reads `--seed`.
 const DETERMINISTIC: &[&str] = &["vdc2", "vdc4", "sobol"];
 
-/// A bad command line (exit status 2) or a failure while writing (exit status 1).
+/// A bad command line (exit status 2) or a failed run (a failed write included).
 pub enum Error {
     Usage(String),
-    Run(LineError),
+    Run(Failure),
 }
 
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -212,19 +212,15 @@ impl Options {
 }
 
 fn write_error(e: std::io::Error) -> Error {
-    Error::Run(LineError {
-        line: 0,
-        message: format!("cannot write output: {e}"),
-    })
+    Error::Run(Failure::Output(e))
 }
 
 pub fn run(args: &[&str]) -> Result<(), Error> {
     if args.iter().any(|a| matches!(*a, "--help" | "-h")) || args == ["help"] {
-        println!("{USAGE}");
-        return Ok(());
+        return crate::io::print_text(USAGE).map_err(Error::Run);
     }
     let o = parse(args)?;
-    let mut out = BufWriter::new(std::io::stdout().lock());
+    let mut out = crate::io::stdout();
     let n = o.count;
     let one_d = |out: &mut BufWriter<_>, k: u32, points: &mut dyn Iterator<Item = u32>| {
         let r = o.randomization(k);
@@ -324,12 +320,8 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
             let mut points = vec![[0u32; 2]; count];
             let mut scratch = vec![0u32; words];
             for k in 0..o.sets {
-                pmj::fill(variant, o.set_seed(k), &mut points, &mut scratch).map_err(|e| {
-                    Error::Run(LineError {
-                        line: 0,
-                        message: e.to_string(),
-                    })
-                })?;
+                pmj::fill(variant, o.set_seed(k), &mut points, &mut scratch)
+                    .map_err(|e| Error::Run(Failure::Input(e.to_string())))?;
                 two_d(&mut out, k, &mut points.iter().copied())?;
             }
         }

@@ -2,12 +2,15 @@
 //! from outside the bench harness.
 //!
 //! The inputs come from PCG32 (fixed seed) and pass through `black_box`, so the compiler
-//! can neither precompute nor skip the work. The slice call runs once to warm up, then
-//! `REPEATS` times; the best repetition is reported (the least disturbed by other load on
-//! the machine). The last line is `ns_per_sample X`.
+//! can neither precompute nor skip the work. The buffers hold at most `CHUNK` points
+//! (memory does not grow with `N`): a count above it runs the slice call over the same
+//! buffers chunk after chunk (the inputs repeat every `CHUNK` points). The `N` points run
+//! once to warm up, then `REPEATS` times; the best repetition is reported (the least
+//! disturbed by other load on the machine). The last line is `ns_per_sample X`.
 
-use crate::io::LineError;
+use crate::io::Failure;
 use std::hint::black_box;
+use std::io::Write;
 use std::time::Instant;
 use trisample::generators::random::Pcg32;
 use trisample::spherical::SphericalTriangle;
@@ -32,25 +35,46 @@ pub const MAPPINGS: &[&str] = &[
     "plain-std-sqrt-u32",
     "plain-std-sqrt-f32",
 ];
-const DEFAULT_COUNT: usize = 1 << 20;
+const DEFAULT_COUNT: u64 = 1 << 20;
+/// The most points the buffers hold: the default count, so that a default run times
+/// the same inputs as before the buffers were capped.
+const CHUNK: usize = 1 << 20;
 /// What `throughput --help` prints.
 pub const USAGE: &str = "usage: sample throughput <mapping> [--count N]
   time the library's slice form of <mapping> over N generated inputs (default 2^20, at
-  most 2^26), best of 7 runs; prints `mapping`, `count`, `best_of`, then `ns_per_sample X`
+  most 2^32; beyond 2^20 the same 2^20 inputs repeat, in fixed-size buffers), best of 7
+  runs; prints `mapping`, `count`, `best_of`, then `ns_per_sample X`
 mappings: basu-owen, basu-owen-f32, uniform, uniform-f32, low-distortion,
   low-distortion-f32, arvo, spherical-basu-owen (these two on the octant),
   plain-std-sqrt-u32, plain-std-sqrt-f32 (baselines: the traditional map written with
   std's f32::sqrt, from u32 or f32 pairs, not library code)";
-/// Enough for a stable figure, small enough to stay well inside the machine's memory.
-const MAX_COUNT: usize = 1 << 26;
+/// The largest count (the buffers do not grow with it; the time does).
+const MAX_COUNT: u64 = 1 << 32;
 const REPEATS: usize = 7;
 
-fn usage_error(message: String) -> LineError {
-    LineError { line: 0, message }
+/// A bad command line (exit status 2) or a failed write.
+pub enum Error {
+    Usage(String),
+    Run(Failure),
+}
+
+fn usage_error(message: String) -> Error {
+    Error::Usage(message)
+}
+
+/// Calls `f(len)` on chunks of at most `chunk` points that add up to `count`.
+#[inline(always)]
+fn chunks(count: u64, chunk: usize, mut f: impl FnMut(usize)) {
+    let mut left = count;
+    while left > 0 {
+        let len = usize::try_from(left).map_or(chunk, |l| l.min(chunk));
+        f(len);
+        left -= len as u64;
+    }
 }
 
 /// `args` are what follows `throughput`.
-pub fn run(args: &[&str]) -> Result<(), LineError> {
+pub fn run(args: &[&str]) -> Result<(), Error> {
     let (mapping, rest) = args.split_first().ok_or_else(|| {
         usage_error(format!(
             "throughput: name a mapping ({})",
@@ -72,7 +96,8 @@ pub fn run(args: &[&str]) -> Result<(), LineError> {
     let mut rng = Pcg32::from_seed(0x7472_6973);
     // One u32 per point for the 1-D Basu–Owen maps, two for the 2-D ones.
     let per_point = if mapping.contains("basu-owen") { 1 } else { 2 };
-    let samples: Vec<u32> = (0..count * per_point).map(|_| rng.next_u32()).collect();
+    let chunk = usize::try_from(count).map_or(CHUNK, |c| c.min(CHUNK));
+    let samples: Vec<u32> = (0..chunk * per_point).map(|_| rng.next_u32()).collect();
     let time = |run: &mut dyn FnMut()| {
         run(); // warm-up: page in the buffers, settle the clock
         (0..REPEATS)
@@ -88,22 +113,26 @@ pub fn run(args: &[&str]) -> Result<(), LineError> {
     let mut status: Result<(), trisample::LengthMismatch> = Ok(());
     let best = match *mapping {
         "basu-owen" => {
-            let mut out = vec![basu_owen::sample(0); count];
+            let mut out = vec![basu_owen::sample(0); chunk];
             time(&mut || {
-                status = status.and(basu_owen::sample_slice(
-                    black_box(&samples),
-                    black_box(&mut out),
-                ));
+                chunks(count, chunk, |n| {
+                    status = status.and(basu_owen::sample_slice(
+                        black_box(&samples[..n]),
+                        black_box(&mut out[..n]),
+                    ));
+                });
             })
         }
         "basu-owen-f32" => {
             let floats: Vec<f32> = samples.iter().map(|&u| sample_to_f32(u)).collect();
-            let mut out = vec![[0.0f32; 3]; count];
+            let mut out = vec![[0.0f32; 3]; chunk];
             time(&mut || {
-                status = status.and(basu_owen::sample_f32_slice(
-                    black_box(&floats),
-                    black_box(&mut out),
-                ));
+                chunks(count, chunk, |n| {
+                    status = status.and(basu_owen::sample_f32_slice(
+                        black_box(&floats[..n]),
+                        black_box(&mut out[..n]),
+                    ));
+                });
             })
         }
         "uniform" | "low-distortion" => {
@@ -115,16 +144,23 @@ pub fn run(args: &[&str]) -> Result<(), LineError> {
                 low_distortion::sample_slice
             };
             time(&mut || {
-                status = status.and(slice_fn(black_box(&pairs), black_box(&mut out)));
+                chunks(count, chunk, |n| {
+                    status = status.and(slice_fn(black_box(&pairs[..n]), black_box(&mut out[..n])));
+                });
             })
         }
         "plain-std-sqrt-u32" => {
             let pairs: Vec<[u32; 2]> = samples.chunks_exact(2).map(|p| [p[0], p[1]]).collect();
             let mut out = vec![[0.0f32; 3]; pairs.len()];
             time(&mut || {
-                for (o, &p) in black_box(&mut out).iter_mut().zip(black_box(&pairs)) {
-                    *o = plain_std_sqrt_u32(p);
-                }
+                chunks(count, chunk, |n| {
+                    for (o, &p) in black_box(&mut out[..n])
+                        .iter_mut()
+                        .zip(black_box(&pairs[..n]))
+                    {
+                        *o = plain_std_sqrt_u32(p);
+                    }
+                });
             })
         }
         "uniform-f32" | "low-distortion-f32" | "plain-std-sqrt-f32" => {
@@ -135,45 +171,68 @@ pub fn run(args: &[&str]) -> Result<(), LineError> {
             let mut out = vec![[0.0f32; 3]; pairs.len()];
             // Each arm names its function directly, so the loop inlines it.
             if *mapping == "uniform-f32" {
-                time(&mut || f32_loop(&pairs, &mut out, uniform::sample_f32))
+                time(&mut || {
+                    chunks(count, chunk, |n| {
+                        f32_loop(&pairs[..n], &mut out[..n], uniform::sample_f32)
+                    })
+                })
             } else if *mapping == "plain-std-sqrt-f32" {
-                time(&mut || f32_loop(&pairs, &mut out, plain_std_sqrt_f32))
+                time(&mut || {
+                    chunks(count, chunk, |n| {
+                        f32_loop(&pairs[..n], &mut out[..n], plain_std_sqrt_f32)
+                    })
+                })
             } else {
-                time(&mut || f32_loop(&pairs, &mut out, low_distortion::sample_f32))
+                time(&mut || {
+                    chunks(count, chunk, |n| {
+                        f32_loop(&pairs[..n], &mut out[..n], low_distortion::sample_f32);
+                    });
+                })
             }
         }
         "arvo" | "spherical-basu-owen" => {
             let octant = SphericalTriangle::new([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0])
                 .map_err(|e| usage_error(format!("throughput: {e}")))?;
-            let mut out = vec![[0.0f32; 3]; count];
+            let mut out = vec![[0.0f32; 3]; chunk];
             if *mapping == "arvo" {
                 let pairs: Vec<[f32; 2]> = samples
                     .chunks_exact(2)
                     .map(|p| [sample_to_f32(p[0]), sample_to_f32(p[1])])
                     .collect();
                 time(&mut || {
-                    status =
-                        status.and(octant.sample_slice(black_box(&pairs), black_box(&mut out)));
+                    chunks(count, chunk, |n| {
+                        status = status.and(
+                            octant.sample_slice(black_box(&pairs[..n]), black_box(&mut out[..n])),
+                        );
+                    });
                 })
             } else {
                 time(&mut || {
-                    status = status.and(
-                        octant.sample_basu_owen_slice(black_box(&samples), black_box(&mut out)),
-                    );
+                    chunks(count, chunk, |n| {
+                        status = status.and(octant.sample_basu_owen_slice(
+                            black_box(&samples[..n]),
+                            black_box(&mut out[..n]),
+                        ));
+                    });
                 })
             }
         }
         other => return Err(unknown(other)),
     };
     status.map_err(|e| usage_error(format!("throughput: {e}")))?;
-    println!("mapping {mapping}");
-    println!("count {count}");
-    println!("best_of {REPEATS}");
-    println!(
-        "ns_per_sample {:.3}",
-        best.as_secs_f64() * 1e9 / count as f64
-    );
-    Ok(())
+    let mut out = crate::io::stdout();
+    let write = |out: &mut dyn Write| -> std::io::Result<()> {
+        writeln!(out, "mapping {mapping}")?;
+        writeln!(out, "count {count}")?;
+        writeln!(out, "best_of {REPEATS}")?;
+        writeln!(
+            out,
+            "ns_per_sample {:.3}",
+            best.as_secs_f64() * 1e9 / count as f64
+        )?;
+        out.flush()
+    };
+    write(&mut out).map_err(|e| Error::Run(Failure::Output(e)))
 }
 
 /// The plain element-wise loop over black-boxed slices.
@@ -204,15 +263,15 @@ fn plain_std_sqrt_f32(u: [f32; 2]) -> [f32; 3] {
     [1.0 - su, b1, su - b1]
 }
 
-fn unknown(mapping: &str) -> LineError {
+fn unknown(mapping: &str) -> Error {
     usage_error(format!(
         "throughput: unknown mapping '{mapping}'; expected one of: {}",
         MAPPINGS.join(", ")
     ))
 }
 
-fn parse_count(n: &str) -> Result<usize, LineError> {
-    match n.parse::<usize>() {
+fn parse_count(n: &str) -> Result<u64, Error> {
+    match n.parse::<u64>() {
         Ok(c) if (1..=MAX_COUNT).contains(&c) => Ok(c),
         _ => Err(usage_error(format!(
             "throughput: --count must be an integer from 1 to {MAX_COUNT}, got `{n}`"
