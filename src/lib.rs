@@ -12,6 +12,7 @@ mod batch;
 pub mod bits;
 mod error;
 mod float_math;
+mod geometry;
 pub mod generators;
 pub mod mesh;
 mod sample_format;

@@ -37,9 +37,12 @@
 //! the sum of the areas of triangles `0..=i` and `S` the total, so triangle `i` owns
 //! the samples `u` with `2·end_{i-1} ≤ u < 2·end_i` (a share `q_i = end_i - end_{i-1}`
 //! of `2^63`). Everything is deterministic and bit-identical on every target: an area
-//! is `½·|e0 × e1|` with only correctly rounded IEEE-754 `f64` operations (subtraction,
-//! multiplication, addition, `sqrt`), in a fixed order, for `f32` positions (whose
-//! `f64` conversion is exact); for `i32` fixed-point positions the cross product is
+//! is `½·|e0 × e1|` from the crate's one geometry kernel (the one
+//! [`Triangle::area`] uses, before its rounding to `f32`), with only correctly rounded
+//! IEEE-754 `f64` operations (subtraction, multiplication, fused multiply-add, addition,
+//! `sqrt`), in a fixed order, for `f32` positions (whose `f64` conversion is exact):
+//! each component of the cross product is rounded once (Kahan's FMA determinant), so thin
+//! triangles keep their area; for `i32` fixed-point positions the cross product is
 //! exact in `i128` and only its conversion to `f64`, the squares, sum and `sqrt` round.
 //! The prefix sums are `f64` additions in triangle order, and `end_{T-1} = 2^63`
 //! exactly (`S / S = 1`). The table is monotone, so a triangle of zero area has
@@ -161,10 +164,6 @@ mod sealed {
     impl Sealed for [i32; 3] {}
 }
 
-fn norm_half(c: [f64; 3]) -> f64 {
-    0.5 * libm::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2])
-}
-
 impl Vertex for [f32; 3] {
     const ORIGIN: Self = [0.0; 3];
     #[inline]
@@ -173,14 +172,7 @@ impl Vertex for [f32; 3] {
     }
 
     fn area(t: &[Self; 3]) -> f64 {
-        let [a, b, c] = t.map(|v| v.map(f64::from));
-        let e0 = [a[0] - c[0], a[1] - c[1], a[2] - c[2]];
-        let e1 = [b[0] - c[0], b[1] - c[1], b[2] - c[2]];
-        norm_half([
-            e0[1] * e1[2] - e0[2] * e1[1],
-            e0[2] * e1[0] - e0[0] * e1[2],
-            e0[0] * e1[1] - e0[1] * e1[0],
-        ])
+        crate::geometry::area_f32(t)
     }
 
     #[inline]
@@ -196,17 +188,8 @@ impl Vertex for [i32; 3] {
         true
     }
 
-    #[allow(clippy::cast_precision_loss)] // the one documented rounding to f64
     fn area(t: &[Self; 3]) -> f64 {
-        let [a, b, c] = t.map(|v| v.map(i128::from));
-        let e0 = [a[0] - c[0], a[1] - c[1], a[2] - c[2]];
-        let e1 = [b[0] - c[0], b[1] - c[1], b[2] - c[2]];
-        // |e| < 2^33, products < 2^66, differences < 2^67: exact in i128.
-        norm_half([
-            (e0[1] * e1[2] - e0[2] * e1[1]) as f64,
-            (e0[2] * e1[0] - e0[0] * e1[2]) as f64,
-            (e0[0] * e1[1] - e0[1] * e1[0]) as f64,
-        ])
+        crate::geometry::area_i32(t)
     }
 
     #[inline]

@@ -112,3 +112,47 @@ fn bad_inputs_have_the_documented_answers() {
     let g = LightGeometry::new(&l, [0.0, 0.5, 0.0], up);
     assert!(g.radius_over_height.is_infinite());
 }
+
+/// Issue 20, defect 4: the documented fallback (`SquareRoot` for fresh nets) for a NaN
+/// or infinite normal or point, and for a degenerate (collinear) light even when the
+/// horizon cuts it; `f64::min`/`max` skipped the NaN, and a collinear light's cut won.
+#[test]
+fn bad_input_falls_back_to_square_root_for_fresh_nets() {
+    use trisample::Triangle;
+    use trisample::light_choice::{Choice, LightGeometry, TwoDimensionalSamples, choose};
+    let fresh = TwoDimensionalSamples::FreshNets;
+    let light = Triangle::new([[1.0, 2.0, 0.0], [-0.5, 2.0, 0.9], [-0.5, 2.0, -0.9]]).unwrap();
+    let under = [0.0, 1.5, 0.0];
+    let up = [0.0, 1.0, 0.0];
+    assert_eq!(choose(&light, under, up, fresh), Choice::BasuOwen);
+    for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+        for k in 0..3 {
+            let mut n = up;
+            n[k] = bad;
+            assert_eq!(choose(&light, under, n, fresh), Choice::SquareRoot, "normal {n:?}");
+            let mut p = under;
+            p[k] = bad;
+            assert_eq!(choose(&light, p, up, fresh), Choice::SquareRoot, "point {p:?}");
+            let g = LightGeometry::new(&light, under, n);
+            assert!(g.radius_over_height.is_nan() && !g.cut_by_horizon);
+            // The pbrt-style source keeps Basu–Owen whatever the input (documented).
+            assert_eq!(
+                choose(&light, p, n, TwoDimensionalSamples::PbrtStyle),
+                Choice::BasuOwen
+            );
+        }
+    }
+    // Collinear lights straddling the receiver's horizon.
+    for v in [
+        [[-1.0, -1.0, 0.0], [0.0, 0.0, 0.0], [1.0, 1.0, 0.0]],
+        [[0.0, -1.0, 0.0], [0.0, 1.0, 0.0], [0.0, 3.0, 0.0]],
+    ] {
+        let collinear = Triangle::new(v).unwrap();
+        assert!(collinear.is_degenerate());
+        assert_eq!(choose(&collinear, [0.0; 3], up, fresh), Choice::SquareRoot, "{v:?}");
+    }
+    // A thin light is not degenerate: right under it, Basu–Owen as for any wide light.
+    let thin = Triangle::new([[-1.0, 2.0, 0.0], [1.0, 2.0, 0.0], [0.0, 2.0, 1e-6]]).unwrap();
+    assert!(!thin.is_degenerate());
+    assert_eq!(choose(&thin, [0.0, 1.99, 0.0], up, fresh), Choice::BasuOwen);
+}

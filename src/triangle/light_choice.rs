@@ -51,6 +51,7 @@
 //! ```
 
 use crate::Triangle;
+use crate::geometry;
 
 /// The mapping to sample the light with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -81,12 +82,13 @@ pub enum TwoDimensionalSamples {
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct LightGeometry {
     /// `R/h`: the light's circumradius about its centroid over the point's distance to
-    /// the light's plane (`+∞` on the plane; NaN for a degenerate light or NaN input).
+    /// the light's plane (`+∞` on the plane; NaN for a degenerate light, or for a NaN
+    /// or infinite point or normal).
     pub radius_over_height: f64,
     /// `d/R`: the point's offset along the plane from the centroid, over `R`.
     pub offset_over_radius: f64,
     /// Whether the point's tangent plane cuts the light (some vertex strictly above
-    /// it, some at or below).
+    /// it, some at or below); `false` for a degenerate light or non-finite input.
     pub cut_by_horizon: bool,
 }
 
@@ -94,12 +96,26 @@ impl LightGeometry {
     /// The geometry of `point` with surface normal `normal` under `light`.
     #[must_use]
     pub fn new(light: &Triangle<3>, point: [f32; 3], normal: [f32; 3]) -> Self {
+        // The documented contract: a non-finite point or normal, or a degenerate light,
+        // has no geometry to judge (NaN ratios, no cut), so the rule falls back to the
+        // square-root map for fresh nets. Checked first: `f64::min`/`max` below skip NaN,
+        // which once let a NaN normal through (issue 20, defect 4).
+        let finite = point.iter().chain(&normal).all(|x| x.is_finite());
+        if !finite || light.is_degenerate() {
+            return Self {
+                radius_over_height: f64::NAN,
+                offset_over_radius: f64::NAN,
+                cut_by_horizon: false,
+            };
+        }
         let v = light.vertices().map(|p| p.map(f64::from));
         let x = point.map(f64::from);
         let n = normal.map(f64::from);
         let c: [f64; 3] = core::array::from_fn(|k| (v[0][k] + v[1][k] + v[2][k]) / 3.0);
         let r2 = v.iter().map(|p| norm2(sub(*p, c))).fold(0.0, f64::max);
-        let plane = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+        // The plane's normal from the geometry kernel: each component rounded once, so a
+        // thin light keeps its plane.
+        let plane = geometry::normal_f32(&light.vertices());
         let to_c = sub(c, x);
         // h² = ((c - x)·m)² / |m|², d² = |c - x|² - h².
         let m2 = norm2(plane);
@@ -153,12 +169,4 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 fn norm2(a: [f64; 3]) -> f64 {
     dot(a, a)
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }

@@ -29,9 +29,15 @@
 //! A point is the convex combination of the vertices with the mapping's exact
 //! fixed-point weights, computed in `f64` and rounded once to `f32` (for `i32` vertices:
 //! exactly in `i128`, rounded once): see [`vertices`](super::vertices). The area is
-//! `½·√(|e0|²·|e1|² - (e0·e1)²)` in `f64` (edges from the third vertex), rounded to
-//! `f32`. The inverse solves for the barycentrics of the point's projection onto the
-//! triangle's plane in `f64`, clamps them into the triangle and hands them to the
+//! `½·|e0 × e1|` (edges from the third vertex) from the cross product's minors, each
+//! computed with one rounding in `f64`, then rounded to `f32`: within
+//! `2^-24 + (5.5 + 3K)·2^-53` relative of the exact area, `K = 1/sin` of the angle at
+//! `C`, and the `3K` term only when vertex coordinates differ by more than `2^29` in
+//! magnitude (the derivation is in the crate's geometry kernel, `src/geometry.rs`), so a
+//! triangle whose height is `10^-9` of its base still has its area within `4·10^-7`.
+//! `FixedTriangle`'s minors are exact in integers: within `6·2^-53`. The inverse solves
+//! for the barycentrics of the point's projection onto the triangle's plane from the
+//! same minors (Cauchy–Binet), clamps them into the triangle and hands them to the
 //! mapping's inverse; a point that `sample` produced comes back to its sample when the
 //! triangle resolves the mapping's cells at `f32` precision (cells of side `2^-16` of
 //! the triangle, i.e. any triangle whose size is within about `2^7` of its distance
@@ -39,7 +45,9 @@
 //!
 //! # Degenerate triangles
 //!
-//! Zero-area (collinear or coincident) vertices are accepted: `area` is `0`, `pdf` is
+//! A triangle is degenerate exactly when its vertices are collinear or coincident, or
+//! (for `f32`) when its area underflows `f32`: thinness alone never makes it so.
+//! Zero-area vertices are accepted: `area` is `0`, `pdf` is
 //! `0` (there is no density to speak of; a renderer should skip the triangle), samples
 //! land on the segment or point the triangle collapsed to, and the inverse treats every
 //! point as the point `C` (the third vertex) and returns the sample of the point one
@@ -48,6 +56,7 @@
 use super::mapping::{Mapping, Point};
 use super::vertices::{combine_f32, point as point_fixed};
 use crate::barycentric::{Barycentric, Barycentric64};
+use crate::geometry;
 
 /// Why three vertices do not make a [`Triangle`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -64,45 +73,6 @@ impl core::fmt::Display for TriangleError {
 }
 
 impl core::error::Error for TriangleError {}
-
-/// `½·√(|e0|²·|e1|² - (e0·e1)²)` for the edges `e0 = A - C`, `e1 = B - C` (Lagrange's
-/// identity, any dimension), and the Gram matrix the inverse solves with.
-fn gram<const N: usize>(v: &[[f64; N]; 3]) -> ([[f64; N]; 2], [f64; 3]) {
-    // Two named edges, not `[0, 1].map(|k| v[k]…)`: at opt-level "s" the index k kept a
-    // bounds check (a panic path; found by platforms/c's panic scan).
-    let e0: [f64; N] = core::array::from_fn(|i| v[0][i] - v[2][i]);
-    let e1: [f64; N] = core::array::from_fn(|i| v[1][i] - v[2][i]);
-    let e = [e0, e1];
-    let dot = |x: &[f64; N], y: &[f64; N]| x.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
-    let (d00, d01, d11) = (dot(&e[0], &e[0]), dot(&e[0], &e[1]), dot(&e[1], &e[1]));
-    (e, [d00, d01, d11])
-}
-
-fn area_of(g: [f64; 3]) -> f64 {
-    0.5 * libm::sqrt((g[0] * g[2] - g[1] * g[1]).max(0.0))
-}
-
-/// The barycentrics `(b0, b1)` of the projection of `p` onto the plane of `v`
-/// (least squares on `p - C = b0·e0 + b1·e1`); `(0, 0)` for a degenerate triangle or a
-/// non-finite point.
-fn barycentric_of<const N: usize>(v: &[[f64; N]; 3], p: [f64; N]) -> (f64, f64) {
-    let (e, [d00, d01, d11]) = gram(v);
-    let d: [f64; N] = core::array::from_fn(|i| p[i] - v[2][i]);
-    let dot = |x: &[f64; N], y: &[f64; N]| x.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
-    let (r0, r1) = (dot(&d, &e[0]), dot(&d, &e[1]));
-    let det = d00 * d11 - d01 * d01;
-    // NaN fails `det > 0.0` too.
-    if det.is_nan() || det <= 0.0 || !det.is_finite() {
-        return (0.0, 0.0);
-    }
-    let b0 = (d11 * r0 - d01 * r1) / det;
-    let b1 = (d00 * r1 - d01 * r0) / det;
-    if b0.is_finite() && b1.is_finite() {
-        (b0, b1)
-    } else {
-        (0.0, 0.0)
-    }
-}
 
 /// A triangle with `f32` vertices `[A, B, C]` in `N` dimensions (default 3), for
 /// renderers. See the [module docs](self).
@@ -124,12 +94,9 @@ impl<const N: usize> Triangle<N> {
         if !vertices.iter().flatten().all(|x| x.is_finite()) {
             return Err(TriangleError::NonFinite);
         }
-        // In f64 nothing overflows: differences of finite f32 are below 2^129, and the
-        // Gram products below 2^(4·129) = 2^516 < f64::MAX.
-        let (_, g) = gram(&vertices.map(|v| v.map(f64::from)));
         Ok(Self {
             vertices,
-            area: area_of(g) as f32,
+            area: geometry::area_f32(&vertices) as f32,
         })
     }
 
@@ -183,7 +150,7 @@ impl<const N: usize> Triangle<N> {
     /// the triangle (module docs). A non-finite `p` counts as the vertex `C`.
     #[must_use]
     pub fn barycentric<P: Point>(&self, p: [f32; N]) -> P {
-        let (b0, b1) = barycentric_of(&self.vertices.map(|v| v.map(f64::from)), p.map(f64::from));
+        let (b0, b1) = geometry::barycentric_f32(&self.vertices, p);
         P::from_f64(b0, b1)
     }
 
@@ -221,7 +188,7 @@ impl<const N: usize> FixedTriangle<N> {
     /// `0` for a degenerate triangle.
     #[must_use]
     pub fn area(&self) -> f64 {
-        area_of(gram(&self.vertices.map(|v| v.map(f64::from))).1)
+        geometry::area_i32(&self.vertices)
     }
 
     /// `1/area` with respect to area in squared raw units; `0` for a degenerate
@@ -249,7 +216,7 @@ impl<const N: usize> FixedTriangle<N> {
     /// clamped into the triangle (computed in `f64`).
     #[must_use]
     pub fn invert<M: Mapping>(&self, p: [i32; N]) -> M::Sample {
-        let (b0, b1) = barycentric_of(&self.vertices.map(|v| v.map(f64::from)), p.map(f64::from));
+        let (b0, b1) = geometry::barycentric_i32(&self.vertices, p);
         M::invert(M::Point::from_f64(b0, b1))
     }
 }
