@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Tests the C library: builds it (bash build.sh --all), then compiles four C99 programs
+# Tests the C library: builds it (bash build.sh --all), then compiles five C99 programs
 # with gcc -std=c99 -Wall -Wextra -Werror -pedantic and runs them on the host, and again
 # with arm-none-eabi-gcc + newlib semihosting under QEMU: against the
 # thumbv7em-none-eabihf library on mps2-an386 (Cortex-M4F, hard float), and against the
@@ -7,6 +7,8 @@
 #   test/golden.c    the golden vectors, compared byte for byte with tests/golden/vectors.txt
 #                    (every family but mesh::, which the C API does not bind yet)
 #   test/api.c       the contracts (NULL, alignment, length, overlap, codes) and each family
+#   test/order.c     the order of the checks (NULL, alignment, length, overlap, values) in
+#                    every function that takes a pointer and returns a status
 #   docs/c.md        its example, compared with the output printed below it there
 #   test/minimal.c   the three fixed Basu–Owen functions only (for the size report)
 # Then reports the code size the C API adds to the Cortex-M4 firmware. The last line is
@@ -76,7 +78,7 @@ compare() { # label status output expected
 
 run_all() { # where: host, an386 or an385
   local where=$1 name src status lib flags
-  for name in golden api example minimal; do
+  for name in golden api order example minimal; do
     case $name in
     example) src=$out/example.c ;;
     *) src=test/$name.c ;;
@@ -106,12 +108,12 @@ run_all() { # where: host, an386 or an385
       "$out/example.expected" ;;
     minimal) compare "three fixed Basu–Owen functions, $where" "$status" \
       "$out/$name-$where.txt" <(echo "minimal: ok") ;;
-    api)
+    api | order)
       if [[ $status == 0 ]]; then
-        ok "$where: $(tail -1 "$out/api-$where.txt")"
+        ok "$where: $(tail -1 "$out/$name-$where.txt")"
       else
-        fail "$where: api checks (exit status $status):"
-        grep -v '^api:' "$out/api-$where.txt" | head -10 || true
+        fail "$where: $name checks (exit status $status):"
+        grep -v "^$name:" "$out/$name-$where.txt" | head -10 || true
       fi
       ;;
     esac

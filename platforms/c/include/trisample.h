@@ -5,14 +5,24 @@
  *
  * Conventions:
  * - Nothing allocates. Buffers belong to the caller; counts are element counts.
- * - Every function that takes a pointer checks it: NULL gives TRISAMPLE_ERROR_NULL
- *   (also with a count of 0) and a misaligned pointer TRISAMPLE_ERROR_ALIGNMENT;
- *   nothing is written then. The fixed-signature trisample_basu_owen_sample and
- *   trisample_basu_owen_invert, which return no status, say what they do instead.
  * - Batch functions take one count n for all their buffers (each buffer's length is n
- *   times the values per element, stated per function). A count whose byte size
- *   overflows gives TRISAMPLE_ERROR_LENGTH; overlapping input and output buffers give
- *   TRISAMPLE_ERROR_OVERLAP. On an error nothing is written.
+ *   times the values per element, stated per function).
+ * - The order of the checks. Every function that returns a status checks its arguments
+ *   in this order, each step over all of its arguments before the next step, and
+ *   returns the first error found; on an error nothing is written:
+ *     1. NULL: a NULL pointer gives TRISAMPLE_ERROR_NULL (also with a count of 0);
+ *     2. alignment: a pointer not aligned for its type, TRISAMPLE_ERROR_ALIGNMENT;
+ *     3. length: a count whose buffer size in bytes overflows, TRISAMPLE_ERROR_LENGTH;
+ *     4. overlap: batch buffers that share a byte (input and output, or output and
+ *        scratch, or output and generator state), TRISAMPLE_ERROR_OVERLAP;
+ *     5. values, in argument order: TRISAMPLE_ERROR_NOT_A_POINT, _NON_FINITE,
+ *        _ZERO_LENGTH, _INVALID_ARGUMENT, _INDEX_OVERFLOW, _UNSUPPORTED_COUNT,
+ *        _SCRATCH_TOO_SMALL (trisample_pmj_fill's _NO_VALID_STRATUM, never seen, would
+ *        come during generation).
+ *   So a NULL output with a NaN vertex is TRISAMPLE_ERROR_NULL, and a misaligned
+ *   buffer with an oversized count TRISAMPLE_ERROR_ALIGNMENT. The fixed-signature
+ *   trisample_basu_owen_sample and trisample_basu_owen_invert, which return no status,
+ *   say what they do instead.
  * - A point of the reference triangle A = (1, 0), B = (0, 1), C = (0, 0) is three raw
  *   0.32 (0.64) fixed-point weights b0, b1, b2 that add up to exactly 2^32 (2^64);
  *   other triples give TRISAMPLE_ERROR_NOT_A_POINT.

@@ -17,7 +17,7 @@ use crate::trisample_status::{
     TRISAMPLE_ERROR_NO_VALID_STRATUM, TRISAMPLE_ERROR_SCRATCH_TOO_SMALL,
     TRISAMPLE_ERROR_UNSUPPORTED_COUNT,
 };
-use crate::{Status, disjoint, put, slice_mut, status, trisample_status};
+use crate::{Arg, Status, checks, pointers, put, slice_mut, status, trisample_status};
 
 /// What `trisample_randomization.kind` holds.
 #[repr(C)]
@@ -127,6 +127,7 @@ pub unsafe extern "C" fn trisample_radical_inverse_van_der_corput_base2_point(
     let seq = |randomization| VanDerCorput2 { randomization };
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(out)?;
         put(out, seq(randomization(r)?).point(index))
     })())
 }
@@ -141,6 +142,7 @@ pub unsafe extern "C" fn trisample_radical_inverse_van_der_corput_base4_point(
     let seq = |randomization| VanDerCorput4 { randomization };
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(out)?;
         put(out, seq(randomization(r)?).point(index))
     })())
 }
@@ -158,7 +160,10 @@ pub unsafe extern "C" fn trisample_radical_inverse_van_der_corput_base2_fill(
 ) -> c_int {
     let seq = |randomization| VanDerCorput2 { randomization };
     // SAFETY: C contract.
-    status((|| unsafe { fill(seq(randomization(r)?), start, out, n) })())
+    status((|| unsafe {
+        checks(&[Arg::n(out, n)], &[])?;
+        fill(seq(randomization(r)?), start, out, n)
+    })())
 }
 
 /// `out[k]` = point `start + k` of the base-4 sequence with `r` applied, `k < n`.
@@ -172,7 +177,10 @@ pub unsafe extern "C" fn trisample_radical_inverse_van_der_corput_base4_fill(
 ) -> c_int {
     let seq = |randomization| VanDerCorput4 { randomization };
     // SAFETY: C contract.
-    status((|| unsafe { fill(seq(randomization(r)?), start, out, n) })())
+    status((|| unsafe {
+        checks(&[Arg::n(out, n)], &[])?;
+        fill(seq(randomization(r)?), start, out, n)
+    })())
 }
 
 // ---------------------------------------------------------------------------------
@@ -211,7 +219,10 @@ pub unsafe extern "C" fn trisample_scramble_apply(
     out: *mut u32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, randomization(r)?.apply(u)) })())
+    status((|| unsafe {
+        pointers!(out)?;
+        put(out, randomization(r)?.apply(u))
+    })())
 }
 
 /// `*out` = the same kind as `r` with the parameter derived for dimension `dim`
@@ -226,6 +237,7 @@ pub unsafe extern "C" fn trisample_scramble_for_dimension(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(out)?;
         put(out, to_c(randomization(r)?.for_dimension(dim)))
     })())
 }
@@ -267,7 +279,10 @@ pub unsafe extern "C" fn trisample_sobol_point(
     out: *mut [u32; 2],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, sobol(r0, r1)?.point(index)) })())
+    status((|| unsafe {
+        pointers!(out)?;
+        put(out, sobol(r0, r1)?.point(index))
+    })())
 }
 
 /// `out[2k..2k+2]` = point `start + k` as in `trisample_sobol_point`, `k < n` (`2n`
@@ -282,6 +297,7 @@ pub unsafe extern "C" fn trisample_sobol_fill(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        checks(&[Arg::n(out.cast::<[u32; 2]>(), n)], &[])?;
         fill(sobol(r0, r1)?, start, out.cast::<[u32; 2]>(), n)
     })())
 }
@@ -338,6 +354,13 @@ pub unsafe extern "C" fn trisample_pmj_fill(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        checks(
+            &[
+                Arg::n(out.cast::<[u32; 2]>(), count),
+                Arg::n(scratch, scratch_words),
+            ],
+            &[(0, 1)],
+        )?;
         let variant = self::variant(variant)?;
         // Checked against each other before either becomes a slice.
         let scratch = slice_mut(scratch, scratch_words, &[] as &[u8])?;
@@ -454,7 +477,7 @@ pub unsafe extern "C" fn trisample_random_pcg32_next_u32(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
-        disjoint(out, 1, rng, 1)?;
+        checks(&[Arg::one(rng), Arg::one(out)], &[(0, 1)])?;
         let out = slice_mut(out, 1, &[] as &[u8])?;
         let rng = pcg(rng)?;
         for o in out {
@@ -474,7 +497,7 @@ pub unsafe extern "C" fn trisample_random_pcg32_next_below(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
-        disjoint(out, 1, rng, 1)?;
+        checks(&[Arg::one(rng), Arg::one(out)], &[(0, 1)])?;
         let out = slice_mut(out, 1, &[] as &[u8])?;
         let rng = pcg(rng)?;
         for o in out {
@@ -494,7 +517,7 @@ pub unsafe extern "C" fn trisample_random_pcg32_fill(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
-        disjoint(out, n, rng, 1)?;
+        checks(&[Arg::one(rng), Arg::n(out, n)], &[(0, 1)])?;
         let out = slice_mut(out, n, &[] as &[u8])?;
         let rng = pcg(rng)?;
         for o in out {

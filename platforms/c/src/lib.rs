@@ -4,14 +4,21 @@
 //!
 //! The conventions, which the header repeats:
 //! - Nothing allocates. Buffers are the caller's; lengths are element counts.
-//! - Every function that takes a pointer checks it: NULL gives `TRISAMPLE_ERROR_NULL`
-//!   (even with a length of 0), a pointer not aligned for its type gives
-//!   `TRISAMPLE_ERROR_ALIGNMENT`, and nothing is written. The two fixed-signature
-//!   Basu–Owen functions that cannot return a status say what they do instead.
 //! - Batch functions take one count `n` for all their buffers (each buffer's length in
-//!   values is `n` times the values per element, stated per function); a count whose
-//!   byte size overflows gives `TRISAMPLE_ERROR_LENGTH`, and input and output buffers that
-//!   overlap give `TRISAMPLE_ERROR_OVERLAP`. On any error nothing is written.
+//!   values is `n` times the values per element, stated per function).
+//! - Every function that returns a status checks its arguments in one order, each step
+//!   over all of its arguments before the next (`checks` runs steps 1 to 4 first in
+//!   every function), and returns the first error; on any error nothing is written:
+//!   1. NULL: `TRISAMPLE_ERROR_NULL` (even with a count of 0);
+//!   2. alignment for the pointer's type: `TRISAMPLE_ERROR_ALIGNMENT`;
+//!   3. a count whose byte size overflows: `TRISAMPLE_ERROR_LENGTH`;
+//!   4. batch buffers that share a byte (input and output, output and scratch, output
+//!      and generator state): `TRISAMPLE_ERROR_OVERLAP`;
+//!   5. the values, in argument order (not a point, NaN, zero vertex, unknown kind,
+//!      index overflow, unsupported count, scratch too small).
+//!
+//!   The two fixed-signature Basu–Owen functions that cannot return a status say what
+//!   they do instead.
 //! - Points of the reference triangle are three `uint32_t` (or `uint64_t`) raw 0.32
 //!   (0.64) fixed-point weights `b0, b1, b2` that add up to exactly `2^32` (`2^64`); a
 //!   triple that does not is `TRISAMPLE_ERROR_NOT_A_POINT`.
@@ -85,6 +92,78 @@ pub(crate) fn status(r: Status) -> c_int {
         Err(e) => e as c_int,
     }
 }
+
+/// A pointer argument as the argument checks see it: its address, whether it is aligned
+/// for its type, and the byte size of its values (`None` when that overflows).
+#[derive(Clone, Copy)]
+pub(crate) struct Arg {
+    addr: usize,
+    aligned: bool,
+    bytes: Option<usize>,
+}
+
+impl Arg {
+    /// A pointer to one `T`.
+    pub(crate) fn one<T>(p: *const T) -> Arg {
+        Arg::n(p, 1)
+    }
+
+    /// A pointer to `n` values of `T`.
+    pub(crate) fn n<T>(p: *const T, n: usize) -> Arg {
+        Arg {
+            addr: p.addr(),
+            aligned: p.is_aligned(),
+            bytes: bytes::<T>(n).ok(),
+        }
+    }
+}
+
+/// The pointer checks of one call, in the documented order, each kind over every
+/// argument before the next kind: any pointer NULL gives [`TRISAMPLE_ERROR_NULL`], then
+/// any misaligned [`TRISAMPLE_ERROR_ALIGNMENT`], then any byte size that overflows
+/// [`TRISAMPLE_ERROR_LENGTH`], then any pair in `disjoint` (indices into `args`) that
+/// shares a byte [`TRISAMPLE_ERROR_OVERLAP`]. Every function runs this first, so its
+/// value checks (not a point, NaN, unknown kind, ...) come after all of these.
+pub(crate) fn checks(args: &[Arg], disjoint: &[(usize, usize)]) -> Status {
+    // Plain loops and `get`: no closure and no bounds check, so no panic path.
+    for a in args {
+        if a.addr == 0 {
+            return Err(TRISAMPLE_ERROR_NULL);
+        }
+    }
+    for a in args {
+        if !a.aligned {
+            return Err(TRISAMPLE_ERROR_ALIGNMENT);
+        }
+    }
+    for a in args {
+        if a.bytes.is_none() {
+            return Err(TRISAMPLE_ERROR_LENGTH);
+        }
+    }
+    for &(i, j) in disjoint {
+        if let (Some(a), Some(b)) = (args.get(i), args.get(j)) {
+            let (n, m) = (a.bytes.unwrap_or(0), b.bytes.unwrap_or(0));
+            if n > 0
+                && m > 0
+                && a.addr < b.addr.saturating_add(m)
+                && b.addr < a.addr.saturating_add(n)
+            {
+                return Err(TRISAMPLE_ERROR_OVERLAP);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// [`checks`] for pointers to one value each, none of which needs to be disjoint from
+/// another (each is read or written whole, by value): `pointers!(a, b, out)?`.
+macro_rules! pointers {
+    ($($p:expr),+ $(,)?) => {
+        $crate::checks(&[$($crate::Arg::one($p)),+], &[])
+    };
+}
+pub(crate) use pointers;
 
 /// Checks a pointer the C caller passed: not NULL and aligned for `T`.
 fn check<T>(p: *const T) -> Status {
@@ -179,6 +258,7 @@ pub(crate) unsafe fn map<I: Copy, O>(
     out: *mut O,
     mut f: impl FnMut(I) -> O,
 ) -> Status {
+    checks(&[Arg::n(input, n), Arg::n(out, n)], &[(0, 1)])?;
     // SAFETY: the caller's contract.
     let input = unsafe { slice(input, n) }?;
     // SAFETY: the caller's contract; overlap with `input` is refused.

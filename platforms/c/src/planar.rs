@@ -7,7 +7,7 @@ use trisample::triangle::{basu_owen, low_distortion, square_root};
 use trisample::{Barycentric, Barycentric64};
 
 use crate::trisample_status::TRISAMPLE_ERROR_NOT_A_POINT;
-use crate::{Status, get, map, put, slice, status, trisample_status};
+use crate::{Arg, Status, checks, get, map, pointers, put, slice, status, trisample_status};
 
 /// The density of every planar map with respect to area in `(b0, b1)`: `1 / area = 2`.
 pub const TRISAMPLE_UNIFORM_DENSITY: f32 = 2.0;
@@ -74,7 +74,10 @@ pub unsafe extern "C" fn trisample_basu_owen_invert_checked(
     out: *mut u32,
 ) -> c_int {
     // SAFETY: C contract (pointers NULL or valid).
-    status((|| unsafe { put(out, basu_owen::invert(point(get(b)?)?)) })())
+    status((|| unsafe {
+        pointers!(b, out)?;
+        put(out, basu_owen::invert(point(get(b)?)?))
+    })())
 }
 
 /// `out[3i..3i+3]` = `trisample_basu_owen_sample(u[i])` for `i < n`: `u` holds `n`
@@ -108,6 +111,7 @@ pub unsafe extern "C" fn trisample_basu_owen_invert_slice(
     let b = b.cast::<[u32; 3]>();
     // SAFETY: C contract.
     status((|| unsafe {
+        checks(&[Arg::n(b, n), Arg::n(out, n)], &[(0, 1)])?;
         points_valid(slice(b, n)?)?;
         map(b, n, out, |b| {
             basu_owen::invert(Barycentric::from_bits(b[0], b[1], b[2]).unwrap_or(BARYCENTRE))
@@ -132,6 +136,7 @@ pub unsafe extern "C" fn trisample_basu_owen_sample_64(u: u64, out: *mut [u64; 3
 pub unsafe extern "C" fn trisample_basu_owen_invert_64(b: *const [u64; 3], out: *mut u64) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(b, out)?;
         put(out, basu_owen::invert_64(point_64(get(b)?)?))
     })())
 }
@@ -163,6 +168,7 @@ pub unsafe extern "C" fn trisample_basu_owen_invert_64_slice(
     let b = b.cast::<[u64; 3]>();
     // SAFETY: C contract.
     status((|| unsafe {
+        checks(&[Arg::n(b, n), Arg::n(out, n)], &[(0, 1)])?;
         points_64_valid(slice(b, n)?)?;
         map(b, n, out, |b| {
             Barycentric64::from_bits(b[0], b[1], b[2]).map_or(0, basu_owen::invert_64)
@@ -234,6 +240,7 @@ pub unsafe extern "C" fn trisample_square_root_invert(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(b, out)?;
         put(out, square_root::invert(point(get(b)?)?))
     })())
 }
@@ -246,7 +253,10 @@ pub unsafe extern "C" fn trisample_square_root_sample_f32(
     out: *mut [f32; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, square_root::sample_f32(get(u)?)) })())
+    status((|| unsafe {
+        pointers!(u, out)?;
+        put(out, square_root::sample_f32(get(u)?))
+    })())
 }
 
 /// The inverse of the square-root (traditional, pbrt-v3) `f32` map: `f32` barycentrics `b[0..3]` to `out[0..2]` in
@@ -257,7 +267,10 @@ pub unsafe extern "C" fn trisample_square_root_invert_f32(
     out: *mut [f32; 2],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, square_root::invert_f32(get(b)?)) })())
+    status((|| unsafe {
+        pointers!(b, out)?;
+        put(out, square_root::invert_f32(get(b)?))
+    })())
 }
 
 /// `out[3i..3i+3]` = the square-root (traditional, pbrt-v3) point of the sample `u[2i..2i+2]`, `i < n` (`2n` words
@@ -287,6 +300,10 @@ pub unsafe extern "C" fn trisample_square_root_invert_slice(
     let b = b.cast::<[u32; 3]>();
     // SAFETY: C contract.
     status((|| unsafe {
+        checks(
+            &[Arg::n(b, n), Arg::n(out.cast::<[u32; 2]>(), n)],
+            &[(0, 1)],
+        )?;
         points_valid(slice(b, n)?)?;
         map(b, n, out.cast::<[u32; 2]>(), |b| {
             square_root::invert(Barycentric::from_bits(b[0], b[1], b[2]).unwrap_or(BARYCENTRE))
@@ -318,6 +335,7 @@ pub unsafe extern "C" fn trisample_low_distortion_invert(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(b, out)?;
         put(out, low_distortion::invert(point(get(b)?)?))
     })())
 }
@@ -331,6 +349,7 @@ pub unsafe extern "C" fn trisample_low_distortion_sample_f32(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(u, out)?;
         put(out, low_distortion::sample_f32(get(u)?))
     })())
 }
@@ -344,6 +363,7 @@ pub unsafe extern "C" fn trisample_low_distortion_invert_f32(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(b, out)?;
         put(out, low_distortion::invert_f32(get(b)?))
     })())
 }
@@ -375,6 +395,10 @@ pub unsafe extern "C" fn trisample_low_distortion_invert_slice(
     let b = b.cast::<[u32; 3]>();
     // SAFETY: C contract.
     status((|| unsafe {
+        checks(
+            &[Arg::n(b, n), Arg::n(out.cast::<[u32; 2]>(), n)],
+            &[(0, 1)],
+        )?;
         points_valid(slice(b, n)?)?;
         map(b, n, out.cast::<[u32; 2]>(), |b| {
             low_distortion::invert(Barycentric::from_bits(b[0], b[1], b[2]).unwrap_or(BARYCENTRE))
@@ -416,7 +440,10 @@ pub unsafe extern "C" fn trisample_barycentric_to_f32(
     out: *mut [f32; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, point(get(b)?)?.to_f32()) })())
+    status((|| unsafe {
+        pointers!(b, out)?;
+        put(out, point(get(b)?)?.to_f32())
+    })())
 }
 
 /// An `f32` sample in `[0, 1)` to 0.32 fixed point (exact; NaN and negatives give 0,

@@ -11,7 +11,7 @@ use core::ffi::c_int;
 use trisample::spherical::{SphericalTriangle, SphericalTriangleError};
 
 use crate::trisample_status::{TRISAMPLE_ERROR_NON_FINITE, TRISAMPLE_ERROR_ZERO_LENGTH};
-use crate::{get, map, put, status, trisample_status};
+use crate::{Arg, checks, get, map, pointers, put, status, trisample_status};
 
 /// The spherical triangle spanned by the directions `a`, `b`, `c` (any non-zero finite
 /// lengths; normalized by every function). A plain struct: fill it directly.
@@ -52,7 +52,10 @@ pub unsafe extern "C" fn trisample_spherical_vertices(
     out: *mut [[f32; 3]; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, spherical(t)?.vertices()) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, spherical(t)?.vertices())
+    })())
 }
 
 /// `*out` = the solid angle in steradians, in `[0, 2π)` (0 when degenerate).
@@ -62,7 +65,10 @@ pub unsafe extern "C" fn trisample_spherical_solid_angle(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, spherical(t)?.solid_angle()) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, spherical(t)?.solid_angle())
+    })())
 }
 
 /// `*out` = `2π - Ω` in `f64`, computed without cancellation (`2π` when degenerate).
@@ -72,7 +78,10 @@ pub unsafe extern "C" fn trisample_spherical_hemisphere_deficit(
     out: *mut f64,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, spherical(t)?.hemisphere_deficit()) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, spherical(t)?.hemisphere_deficit())
+    })())
 }
 
 /// `*out` = 1 when the triangle is degenerate (on one great circle, or two vertices
@@ -84,6 +93,7 @@ pub unsafe extern "C" fn trisample_spherical_is_degenerate(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, out)?;
         put(out, c_int::from(spherical(t)?.is_degenerate()))
     })())
 }
@@ -98,7 +108,10 @@ pub unsafe extern "C" fn trisample_spherical_pdf(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, spherical(t)?.pdf(get(w)?)) })())
+    status((|| unsafe {
+        pointers!(t, w, out)?;
+        put(out, spherical(t)?.pdf(get(w)?))
+    })())
 }
 
 /// `out[0..3]` = the unit direction of the sample `(u0, u1)` in `[0, 1)` (Arvo's map,
@@ -111,7 +124,10 @@ pub unsafe extern "C" fn trisample_spherical_sample(
     out: *mut [f32; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, spherical(t)?.sample([u0, u1])) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, spherical(t)?.sample([u0, u1]))
+    })())
 }
 
 /// `out[0..2]` = the sample whose image is the direction `w` (the inverse of
@@ -123,7 +139,10 @@ pub unsafe extern "C" fn trisample_spherical_invert(
     out: *mut [f32; 2],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, spherical(t)?.invert(get(w)?)) })())
+    status((|| unsafe {
+        pointers!(t, w, out)?;
+        put(out, spherical(t)?.invert(get(w)?))
+    })())
 }
 
 /// `out[0..3]` = the unit direction of the `u32` sample `u`: Basu–Owen point, then the
@@ -135,7 +154,10 @@ pub unsafe extern "C" fn trisample_spherical_sample_basu_owen(
     out: *mut [f32; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, spherical(t)?.sample_basu_owen(u)) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, spherical(t)?.sample_basu_owen(u))
+    })())
 }
 
 /// `*out` = the `u32` sample whose cell contains the direction `w`.
@@ -147,6 +169,7 @@ pub unsafe extern "C" fn trisample_spherical_invert_basu_owen(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, w, out)?;
         put(out, spherical(t)?.invert_basu_owen(get(w)?))
     })())
 }
@@ -162,6 +185,14 @@ pub unsafe extern "C" fn trisample_spherical_sample_slice(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        checks(
+            &[
+                Arg::one(t),
+                Arg::n(u.cast::<[f32; 2]>(), n),
+                Arg::n(out.cast::<[f32; 3]>(), n),
+            ],
+            &[(1, 2)],
+        )?;
         let t = spherical(t)?;
         map(u.cast::<[f32; 2]>(), n, out.cast::<[f32; 3]>(), |u| {
             t.sample(u)
@@ -180,6 +211,10 @@ pub unsafe extern "C" fn trisample_spherical_sample_basu_owen_slice(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        checks(
+            &[Arg::one(t), Arg::n(u, n), Arg::n(out.cast::<[f32; 3]>(), n)],
+            &[(1, 2)],
+        )?;
         let t = spherical(t)?;
         map(u, n, out.cast::<[f32; 3]>(), |u| t.sample_basu_owen(u))
     })())

@@ -9,7 +9,7 @@ use trisample::{Barycentric, FixedTriangle, Triangle};
 
 use crate::planar::{point, point_64};
 use crate::trisample_status::TRISAMPLE_ERROR_NON_FINITE;
-use crate::{get, map, put, status};
+use crate::{Arg, checks, get, map, pointers, put, status};
 
 /// A 3-D triangle with `f32` vertices `A, B, C` and its area, built by
 /// `trisample_triangle_new`. Opaque: copy it by value, do not write its words (any
@@ -60,6 +60,7 @@ pub unsafe extern "C" fn trisample_triangle_new(
 ) -> c_int {
     // SAFETY: C contract; same layout (asserted above).
     status((|| unsafe {
+        pointers!(v, out)?;
         let t = Triangle::new(get(v)?).map_err(|_| TRISAMPLE_ERROR_NON_FINITE)?;
         put(out.cast::<Triangle<3>>(), t)
     })())
@@ -72,7 +73,10 @@ pub unsafe extern "C" fn trisample_triangle_vertices(
     out: *mut [[f32; 3]; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, triangle(t)?.vertices()) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, triangle(t)?.vertices())
+    })())
 }
 
 /// `*out` = the area (0 for a degenerate triangle). NULL: `TRISAMPLE_ERROR_NULL`.
@@ -82,7 +86,10 @@ pub unsafe extern "C" fn trisample_triangle_area(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, triangle(t)?.area()) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, triangle(t)?.area())
+    })())
 }
 
 /// `*out` = the density of every map's samples with respect to area, `1/area` (0 for a
@@ -93,7 +100,10 @@ pub unsafe extern "C" fn trisample_triangle_pdf(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, triangle(t)?.pdf()) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, triangle(t)?.pdf())
+    })())
 }
 
 /// `out[0..3]` = the world point `b0·A + b1·B + b2·C` of `b[0..3]` (raw 0.32), rounded
@@ -106,6 +116,7 @@ pub unsafe extern "C" fn trisample_triangle_point(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, b, out)?;
         put(out, triangle(t)?.point(point(get(b)?)?))
     })())
 }
@@ -119,6 +130,7 @@ pub unsafe extern "C" fn trisample_triangle_point_64(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, b, out)?;
         put(out, triangle(t)?.point(point_64(get(b)?)?))
     })())
 }
@@ -133,6 +145,7 @@ pub unsafe extern "C" fn trisample_triangle_barycentric(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, p, out)?;
         put(
             out,
             triangle(t)?.barycentric::<Barycentric>(get(p)?).to_bits(),
@@ -148,7 +161,10 @@ pub unsafe extern "C" fn trisample_triangle_sample_basu_owen(
     out: *mut [f32; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, triangle(t)?.sample::<BasuOwen>(u)) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, triangle(t)?.sample::<BasuOwen>(u))
+    })())
 }
 
 /// `out[0..3]` = the world point of the 64-bit Basu–Owen sample `u`.
@@ -160,6 +176,7 @@ pub unsafe extern "C" fn trisample_triangle_sample_basu_owen_64(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, out)?;
         put(out, triangle(t)?.sample::<BasuOwen64>(u))
     })())
 }
@@ -174,6 +191,7 @@ pub unsafe extern "C" fn trisample_triangle_sample_square_root(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, out)?;
         put(out, triangle(t)?.sample::<SquareRoot>([u0, u1]))
     })())
 }
@@ -188,6 +206,7 @@ pub unsafe extern "C" fn trisample_triangle_sample_low_distortion(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, out)?;
         put(out, triangle(t)?.sample::<LowDistortion>([u0, u1]))
     })())
 }
@@ -202,6 +221,7 @@ pub unsafe extern "C" fn trisample_triangle_invert_basu_owen(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, p, out)?;
         put(out, triangle(t)?.invert::<BasuOwen>(get(p)?))
     })())
 }
@@ -215,6 +235,7 @@ pub unsafe extern "C" fn trisample_triangle_invert_basu_owen_64(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, p, out)?;
         put(out, triangle(t)?.invert::<BasuOwen64>(get(p)?))
     })())
 }
@@ -228,6 +249,7 @@ pub unsafe extern "C" fn trisample_triangle_invert_square_root(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, p, out)?;
         put(out, triangle(t)?.invert::<SquareRoot>(get(p)?))
     })())
 }
@@ -241,6 +263,7 @@ pub unsafe extern "C" fn trisample_triangle_invert_low_distortion(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, p, out)?;
         put(out, triangle(t)?.invert::<LowDistortion>(get(p)?))
     })())
 }
@@ -256,6 +279,10 @@ pub unsafe extern "C" fn trisample_triangle_sample_basu_owen_slice(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        checks(
+            &[Arg::one(t), Arg::n(u, n), Arg::n(out.cast::<[f32; 3]>(), n)],
+            &[(1, 2)],
+        )?;
         let t = triangle(t)?;
         map(u, n, out.cast::<[f32; 3]>(), |u| t.sample::<BasuOwen>(u))
     })())
@@ -271,7 +298,10 @@ pub unsafe extern "C" fn trisample_fixed_triangle_area(
     out: *mut f64,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, fixed(t)?.area()) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, fixed(t)?.area())
+    })())
 }
 
 /// `*out` = `1/area` in squared raw units (0 when degenerate).
@@ -281,7 +311,10 @@ pub unsafe extern "C" fn trisample_fixed_triangle_pdf(
     out: *mut f64,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, fixed(t)?.pdf()) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, fixed(t)?.pdf())
+    })())
 }
 
 /// `out[0..3]` = `b0·A + b1·B + b2·C` for `b[0..3]` (raw 0.32), exact and rounded once
@@ -294,7 +327,10 @@ pub unsafe extern "C" fn trisample_fixed_triangle_point(
     out: *mut [i32; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, fixed(t)?.point(point(get(b)?)?)) })())
+    status((|| unsafe {
+        pointers!(t, b, out)?;
+        put(out, fixed(t)?.point(point(get(b)?)?))
+    })())
 }
 
 /// `out[0..3]` = the point of the Basu–Owen sample `u`.
@@ -305,7 +341,10 @@ pub unsafe extern "C" fn trisample_fixed_triangle_sample_basu_owen(
     out: *mut [i32; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe { put(out, fixed(t)?.sample::<BasuOwen>(u)) })())
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, fixed(t)?.sample::<BasuOwen>(u))
+    })())
 }
 
 /// `out[0..3]` = the point of the square-root sample `(u0, u1)`.
@@ -318,6 +357,7 @@ pub unsafe extern "C" fn trisample_fixed_triangle_sample_square_root(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, out)?;
         put(out, fixed(t)?.sample::<SquareRoot>([u0, u1]))
     })())
 }
@@ -332,6 +372,7 @@ pub unsafe extern "C" fn trisample_fixed_triangle_sample_low_distortion(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, out)?;
         put(out, fixed(t)?.sample::<LowDistortion>([u0, u1]))
     })())
 }
@@ -346,6 +387,7 @@ pub unsafe extern "C" fn trisample_fixed_triangle_invert_basu_owen(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, p, out)?;
         put(out, fixed(t)?.invert::<BasuOwen>(get(p)?))
     })())
 }
@@ -359,6 +401,7 @@ pub unsafe extern "C" fn trisample_fixed_triangle_invert_square_root(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, p, out)?;
         put(out, fixed(t)?.invert::<SquareRoot>(get(p)?))
     })())
 }
@@ -372,6 +415,7 @@ pub unsafe extern "C" fn trisample_fixed_triangle_invert_low_distortion(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        pointers!(t, p, out)?;
         put(out, fixed(t)?.invert::<LowDistortion>(get(p)?))
     })())
 }
@@ -387,6 +431,10 @@ pub unsafe extern "C" fn trisample_fixed_triangle_sample_basu_owen_slice(
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {
+        checks(
+            &[Arg::one(t), Arg::n(u, n), Arg::n(out.cast::<[i32; 3]>(), n)],
+            &[(1, 2)],
+        )?;
         let t = fixed(t)?;
         map(u, n, out.cast::<[i32; 3]>(), |u| t.sample::<BasuOwen>(u))
     })())
