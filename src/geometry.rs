@@ -173,7 +173,11 @@ mod tests {
     /// (small integers), and where the plain one cancels to a wrong value.
     #[test]
     fn det2_matches_the_plain_form_when_exact_and_beats_it_when_not() {
-        for (a, b, c, d) in [(3.0, 4.0, 2.0, 5.0), (-7.0, 1.5, 0.25, 8.0), (0.0, 1.0, 1.0, 0.0)] {
+        for (a, b, c, d) in [
+            (3.0, 4.0, 2.0, 5.0),
+            (-7.0, 1.5, 0.25, 8.0),
+            (0.0, 1.0, 1.0, 0.0),
+        ] {
             assert_eq!(det2(a, b, c, d), a * b - c * d);
         }
         // (1 + 2^-30)^2 − (1 + 2^-29) = 2^-60 exactly; the plain form gives 0.
@@ -189,14 +193,23 @@ mod tests {
         let a = area_f32(&[[1.0, 0.0, 0.0], [1.0, 1e-9, 0.0], [0.0, 0.0, 0.0]]);
         assert!((a / (0.5 * f64::from(1e-9f32)) - 1.0).abs() < 1e-15, "{a}");
         let a = area_f32(&[[1000.0, 0.0, 0.0], [1000.0, 1e-5, 0.0], [0.0, 0.0, 0.0]]);
-        assert!((a / (500.0 * f64::from(1e-5f32)) - 1.0).abs() < 1e-15, "{a}");
-        assert_eq!(area_i32(&[[2_000_000_000, 0, 0], [2_000_000_000, 1, 0], [0, 0, 0]]), 1e9);
+        assert!(
+            (a / (500.0 * f64::from(1e-5f32)) - 1.0).abs() < 1e-15,
+            "{a}"
+        );
+        assert_eq!(
+            area_i32(&[[2_000_000_000, 0, 0], [2_000_000_000, 1, 0], [0, 0, 0]]),
+            1e9
+        );
     }
 
     #[test]
     fn projection_recovers_barycentrics_of_a_thin_triangle() {
         let v = [[1.0f32, 0.0, 0.0], [1.0, 1e-9, 0.0], [0.0, 0.0, 0.0]];
         let (b0, b1) = barycentric_f32(&v, [1.0, 0.5e-9, 0.0]);
-        assert!((b0 - 0.5).abs() < 1e-6 && (b1 - 0.5).abs() < 1e-6, "{b0} {b1}");
+        assert!(
+            (b0 - 0.5).abs() < 1e-6 && (b1 - 0.5).abs() < 1e-6,
+            "{b0} {b1}"
+        );
     }
 }

@@ -27,15 +27,21 @@ enum Outcome {
 struct NotApplicable;
 
 fn u32s(args: &[&str]) -> Result<Vec<u32>, NotApplicable> {
-    args.iter().map(|t| t.parse().map_err(|_| NotApplicable)).collect()
+    args.iter()
+        .map(|t| t.parse().map_err(|_| NotApplicable))
+        .collect()
 }
 
 fn i32s(args: &[&str]) -> Result<Vec<i32>, NotApplicable> {
-    args.iter().map(|t| t.parse().map_err(|_| NotApplicable)).collect()
+    args.iter()
+        .map(|t| t.parse().map_err(|_| NotApplicable))
+        .collect()
 }
 
 fn f32s(args: &[&str]) -> Result<Vec<f32>, NotApplicable> {
-    args.iter().map(|t| t.parse().map_err(|_| NotApplicable)).collect()
+    args.iter()
+        .map(|t| t.parse().map_err(|_| NotApplicable))
+        .collect()
 }
 
 fn one<T: Copy>(v: &[T]) -> Result<T, NotApplicable> {
@@ -50,7 +56,10 @@ fn vertices<T: Copy>(v: &[T]) -> [[T; 3]; 3] {
 }
 
 fn count(arg: &[&str]) -> Result<usize, NotApplicable> {
-    one(&arg.iter().map(|t| t.parse::<usize>().map_err(|_| NotApplicable)).collect::<Result<Vec<_>, _>>()?)
+    one(&arg
+        .iter()
+        .map(|t| t.parse::<usize>().map_err(|_| NotApplicable))
+        .collect::<Result<Vec<_>, _>>()?)
 }
 
 fn generator_kind(e: GeneratorError) -> &'static str {
@@ -62,7 +71,9 @@ fn generator_kind(e: GeneratorError) -> &'static str {
 
 fn run(op: &str, args: &[&str]) -> Result<Outcome, NotApplicable> {
     Ok(match op {
-        "basu_owen_sample" => Outcome::Words(basu_owen::sample(one(&u32s(args)?)?).to_bits().to_vec()),
+        "basu_owen_sample" => {
+            Outcome::Words(basu_owen::sample(one(&u32s(args)?)?).to_bits().to_vec())
+        }
         "basu_owen_invert" => {
             let &[b0, b1, b2] = u32s(args)?.as_slice() else {
                 return Err(NotApplicable);
@@ -150,7 +161,10 @@ fn expected(expect: &str) -> (Outcome, f64) {
     let kind = |k: &str| -> &'static str { Box::leak(k.to_owned().into_boxed_str()) };
     match t.as_slice() {
         ["error", k] => (Outcome::Error(kind(k)), 0.0),
-        ["words", w @ ..] => (Outcome::Words(w.iter().map(|x| x.parse().unwrap()).collect()), 0.0),
+        ["words", w @ ..] => (
+            Outcome::Words(w.iter().map(|x| x.parse().unwrap()).collect()),
+            0.0,
+        ),
         ["value", v, "rel", r] => (Outcome::Value(v.parse().unwrap()), r.parse().unwrap()),
         ["count", n] => (Outcome::Count(n.parse().unwrap()), 0.0),
         ["choice", c] => (Outcome::Choice(kind(c)), 0.0),
@@ -193,9 +207,16 @@ fn every_case_the_crate_can_express_gives_the_tabled_outcome() {
             failures.push(format!("{id}: expected {expect}, got {got:?}"));
         }
     }
-    assert!(failures.is_empty(), "contract failures:\n{}", failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "contract failures:\n{}",
+        failures.join("\n")
+    );
     // Every op of the table has a Rust form: the suite cannot pass by skipping.
     assert_eq!(ops_run.len(), 10, "ops run: {ops_run:?}");
-    assert!(applied >= 55, "only {applied} cases applied ({not_applicable} not applicable)");
+    assert!(
+        applied >= 55,
+        "only {applied} cases applied ({not_applicable} not applicable)"
+    );
     println!("contract: {applied} applied, {not_applicable} not applicable (types)");
 }

@@ -5,107 +5,29 @@
 //! `6·2^-53` for `i32` ones. Issue 20's defect 1 (the Gram form cancelled: area 0 for
 //! `[[1,0,0],[1,1e-9,0],[0,0,0]]`, 10% off for a thin triangle far from the origin).
 
+mod invariants;
+
+use invariants::area::{check_f32, check_i32, scaled, twice_area_squared};
 use num_bigint::BigInt;
 use rand::{Rng, SeedableRng};
 use trisample::triangle::mapping::BasuOwen;
-use trisample::{FixedTriangle, Mesh, Triangle};
-
-/// `x · 2^149` as an exact integer (every finite f32 is a multiple of `2^-149`).
-fn scaled(x: f32) -> BigInt {
-    let bits = x.to_bits();
-    let exp = ((bits >> 23) & 0xff) as i32;
-    let frac = bits & 0x7f_ffff;
-    let (m, e) = if exp == 0 { (frac, 1) } else { (frac | 0x80_0000, exp) };
-    let n = BigInt::from(m) << ((e - 1) as usize);
-    if x.is_sign_negative() { -n } else { n }
-}
-
-/// `(2·area)^2` exactly, in units of `2^-596` (f32 inputs) or 1 (i32 inputs given as
-/// integers), from the cross product.
-fn twice_area_squared(v: [[BigInt; 3]; 3]) -> BigInt {
-    let e0: Vec<BigInt> = (0..3).map(|i| &v[0][i] - &v[2][i]).collect();
-    let e1: Vec<BigInt> = (0..3).map(|i| &v[1][i] - &v[2][i]).collect();
-    let m = [
-        &e0[1] * &e1[2] - &e0[2] * &e1[1],
-        &e0[2] * &e1[0] - &e0[0] * &e1[2],
-        &e0[0] * &e1[1] - &e0[1] * &e1[0],
-    ];
-    m.iter().map(|x| x * x).sum()
-}
-
-/// `got / exact_area - 1`, where the exact area is `√(s · 2^-scale) / 2`: computed as
-/// the exact ratio `(2·got)^2 / s` (to 2^-100), then its square root.
-fn relative_error(got: f64, s: &BigInt, scale: u32) -> f64 {
-    assert!(got.is_finite() && got > 0.0, "area {got}");
-    // got = g · 2^ge exactly.
-    let (g, ge) = {
-        let bits = got.to_bits();
-        let e = ((bits >> 52) & 0x7ff) as i64;
-        let f = bits & ((1 << 52) - 1);
-        if e == 0 { (f, -1074) } else { (f | (1 << 52), e - 1075) }
-    };
-    // (2 got)^2 · 2^scale / s = 4 g^2 2^(2ge + scale) / s.
-    let shift = 2 * ge + i64::from(scale) + 100;
-    let mut num = BigInt::from(g) * BigInt::from(g) * 4;
-    let mut den = s.clone();
-    if shift >= 0 { num <<= shift as usize } else { den <<= (-shift) as usize }
-    let q: BigInt = num / den;
-    let ratio = q.to_string().parse::<f64>().unwrap() * 2f64.powi(-100);
-    ratio.sqrt() - 1.0
-}
-
-fn f32_bound(v: [[f32; 3]; 3]) -> f64 {
-    let v = v.map(|p| p.map(f64::from));
-    let e0: Vec<f64> = (0..3).map(|i| v[0][i] - v[2][i]).collect();
-    let e1: Vec<f64> = (0..3).map(|i| v[1][i] - v[2][i]).collect();
-    let norm = |e: &[f64]| e.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let c = [
-        e0[1] * e1[2] - e0[2] * e1[1],
-        e0[2] * e1[0] - e0[0] * e1[2],
-        e0[0] * e1[1] - e0[1] * e1[0],
-    ];
-    // K from a plain f64 estimate, inflated 2x (the estimate's own error is far smaller
-    // for the triangles below, whose height/base ≥ 1e-9).
-    let k = 2.0 * norm(&e0) * norm(&e1) / norm(&c);
-    2f64.powi(-24) + (5.5 + 3.0 * k) * 2f64.powi(-53)
-}
-
-fn check_f32(v: [[f32; 3]; 3], what: &str) {
-    let s = twice_area_squared(v.map(|p| p.map(scaled)));
-    let t = Triangle::new(v).unwrap();
-    let bound = f32_bound(v);
-    // Mesh: the same kernel, before the rounding to f32 (the f64 part of the bound).
-    let tri = [[0u32, 1, 2]];
-    let mut table = [0u64; 1];
-    let mesh = Mesh::new(&v, &tri, &mut table).unwrap();
-    let exact = mesh.total_area();
-    let err64 = relative_error(exact, &s, 4 * 149);
-    assert!(err64.abs() <= bound - 2f64.powi(-24) + 1e-18, "mesh {what} {v:?}: {err64:e}");
-    if exact < f64::from(f32::MIN_POSITIVE) {
-        // A subnormal f32 area: the f32 rounding is absolute, half of 2^-149 (documented);
-        // the f64 area above carries the relative bound.
-        let abs = (f64::from(t.area()) - exact).abs();
-        assert!(abs <= 2f64.powi(-150) * (1.0 + 1e-9), "{what} {v:?}: {abs:e}");
-        return;
-    }
-    let err = relative_error(t.area().into(), &s, 4 * 149);
-    assert!(err.abs() <= bound, "{what} {v:?}: area {} off by {err:e} > {bound:e}", t.area());
-    // The issue's acceptance: within 1e-6 for height/base down to 1e-9.
-    assert!(err.abs() < 1e-6, "{what} {v:?}: {err:e}");
-    assert!(!t.is_degenerate() && t.pdf() > 0.0);
-}
+use trisample::{FixedTriangle, Triangle};
 
 #[test]
 fn the_issue_cases_have_their_exact_areas() {
     // Area 0, degenerate, pdf 0 and an inverse of 0xffffffff before the kernel.
     let thin = [[1.0, 0.0, 0.0], [1.0, 1e-9, 0.0], [0.0, 0.0, 0.0]];
     check_f32(thin, "issue");
+    assert!(!Triangle::new(thin).unwrap().is_degenerate());
     let t = Triangle::new(thin).unwrap();
     for u in [0x1234_5678, 0x8000_0000, 0xdead_beef, 0] {
         assert_eq!(t.invert::<BasuOwen>(t.sample::<BasuOwen>(u)), u);
     }
     // 5.524e-3 where the exact area is 5.000e-3 (a 10% wrong pdf).
-    check_f32([[1000.0, 0.0, 0.0], [1000.0, 1e-5, 0.0], [0.0, 0.0, 0.0]], "issue");
+    check_f32(
+        [[1000.0, 0.0, 0.0], [1000.0, 1e-5, 0.0], [0.0, 0.0, 0.0]],
+        "issue",
+    );
     // FixedTriangle: 0 where the exact area is 1e9.
     let f = FixedTriangle::new([[2_000_000_000, 0, 0], [2_000_000_000, 1, 0], [0, 0, 0]]);
     assert_eq!(f.area(), 1e9);
@@ -138,14 +60,24 @@ fn random_thin_triangles_are_within_the_derived_bound() {
         let order = rng.random_range(0..3);
         let v = [v[order], v[(order + 1) % 3], v[(order + 2) % 3]];
         check_f32(v, "random");
+        assert!(!Triangle::new(v).unwrap().is_degenerate());
     }
 }
 
 #[test]
 fn huge_tiny_and_exactly_degenerate_triangles() {
-    check_f32([[1e19, 0.0, 0.0], [0.0, 1e19, 0.0], [0.0, 0.0, 0.0]], "huge");
-    check_f32([[1e19, 0.0, 0.0], [1e19, 1e10, 0.0], [0.0, 0.0, 0.0]], "huge thin");
-    check_f32([[1e-18, 0.0, 0.0], [0.0, 1e-18, 0.0], [0.0, 0.0, 0.0]], "tiny");
+    check_f32(
+        [[1e19, 0.0, 0.0], [0.0, 1e19, 0.0], [0.0, 0.0, 0.0]],
+        "huge",
+    );
+    check_f32(
+        [[1e19, 0.0, 0.0], [1e19, 1e10, 0.0], [0.0, 0.0, 0.0]],
+        "huge thin",
+    );
+    check_f32(
+        [[1e-18, 0.0, 0.0], [0.0, 1e-18, 0.0], [0.0, 0.0, 0.0]],
+        "tiny",
+    );
     check_f32([[-1.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1e-9, 0.0]], "cap");
     // Exactly collinear or coincident: area exactly 0, however the vertices are spread.
     for v in [
@@ -154,7 +86,10 @@ fn huge_tiny_and_exactly_degenerate_triangles() {
         [[5.0; 3]; 3],
     ] {
         let t = Triangle::new(v).unwrap();
-        assert!(t.is_degenerate() && t.area() == 0.0 && t.pdf() == 0.0, "{v:?}");
+        assert!(
+            t.is_degenerate() && t.area() == 0.0 && t.pdf() == 0.0,
+            "{v:?}"
+        );
     }
     // An area that underflows f32 is degenerate (documented); one that overflows is ∞.
     let t = Triangle::new([[1e-30, 0.0, 0.0], [0.0, 1e-30, 0.0], [0.0; 3]]).unwrap();
@@ -177,16 +112,6 @@ fn fixed_triangles_are_within_1e_15_of_the_exact_area() {
                 (x as i64 + rng.random_range(-2..=2)).clamp(i32::MIN.into(), i32::MAX.into()) as i32
             });
         }
-        let s = twice_area_squared(v.map(|p| p.map(BigInt::from)));
-        let got = FixedTriangle::new(v).area();
-        if s == BigInt::from(0) {
-            assert_eq!(got, 0.0, "{v:?}");
-            continue;
-        }
-        let err = relative_error(got, &s, 0);
-        assert!(err.abs() <= 6.0 * 2f64.powi(-53), "{v:?}: {got} off by {err:e}");
-        let tri = [[0u32, 1, 2]];
-        let mut table = [0u64; 1];
-        assert_eq!(Mesh::new(&v, &tri, &mut table).unwrap().total_area(), got);
+        check_i32(v);
     }
 }

@@ -129,10 +129,18 @@ fn bad_input_falls_back_to_square_root_for_fresh_nets() {
         for k in 0..3 {
             let mut n = up;
             n[k] = bad;
-            assert_eq!(choose(&light, under, n, fresh), Choice::SquareRoot, "normal {n:?}");
+            assert_eq!(
+                choose(&light, under, n, fresh),
+                Choice::SquareRoot,
+                "normal {n:?}"
+            );
             let mut p = under;
             p[k] = bad;
-            assert_eq!(choose(&light, p, up, fresh), Choice::SquareRoot, "point {p:?}");
+            assert_eq!(
+                choose(&light, p, up, fresh),
+                Choice::SquareRoot,
+                "point {p:?}"
+            );
             let g = LightGeometry::new(&light, under, n);
             assert!(g.radius_over_height.is_nan() && !g.cut_by_horizon);
             // The pbrt-style source keeps Basu–Owen whatever the input (documented).
@@ -149,7 +157,11 @@ fn bad_input_falls_back_to_square_root_for_fresh_nets() {
     ] {
         let collinear = Triangle::new(v).unwrap();
         assert!(collinear.is_degenerate());
-        assert_eq!(choose(&collinear, [0.0; 3], up, fresh), Choice::SquareRoot, "{v:?}");
+        assert_eq!(
+            choose(&collinear, [0.0; 3], up, fresh),
+            Choice::SquareRoot,
+            "{v:?}"
+        );
     }
     // A thin light is not degenerate: right under it, Basu–Owen as for any wide light.
     let thin = Triangle::new([[-1.0, 2.0, 0.0], [1.0, 2.0, 0.0], [0.0, 2.0, 1e-6]]).unwrap();

@@ -8,7 +8,7 @@
 mod invariants;
 
 use invariants::{
-    barycentric, basu_owen, bits, generators, low_distortion, mesh, sample_format, sequences,
+    area, barycentric, basu_owen, bits, generators, low_distortion, mesh, sample_format, sequences,
     spherical, uniform, vertices,
 };
 use proptest::prelude::*;
@@ -92,6 +92,16 @@ fn small_mesh() -> impl Strategy<Value = (Vec<[i32; 3]>, Vec<[u32; 3]>)> {
 
 proptest! {
     #![proptest_config(config())]
+
+    #[test]
+    fn triangle_area_is_within_the_derived_bound_of_the_exact_area(v in proptest::array::uniform3(proptest::array::uniform3(word()))) {
+        area::check_f32_any(v.map(|p| p.map(f32::from_bits)));
+    }
+
+    #[test]
+    fn fixed_triangle_area_is_within_6_ulp_of_the_exact_area(v in proptest::array::uniform3(proptest::array::uniform3(any::<i32>()))) {
+        area::check_i32(v);
+    }
 
     #[test]
     fn mesh_f32_small_integers_prepare_sample_and_apportion(

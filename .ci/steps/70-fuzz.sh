@@ -14,7 +14,7 @@ scale=${FUZZ_RUNS_SCALE:-1}
 # Executions per target: 5-20 s each on the 2-core CI machine, about 75 s in all.
 declare -A runs=(
   [fixed_point]=1000000 [float]=1500000 [triangles]=1000000 [slices]=300000
-  [generators]=20000 [pmj]=40000 [spherical]=150000 [mesh]=150000
+  [generators]=20000 [pmj]=40000 [spherical]=150000 [mesh]=150000 [area]=200000
 )
 cargo fuzz build
 for t in $(cargo fuzz list); do

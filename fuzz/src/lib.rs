@@ -13,7 +13,7 @@ use trisample::generators::scramble::Randomization;
 pub mod invariants;
 
 use invariants::{
-    barycentric, basu_owen, bits, generators, low_distortion, mesh, sample_format, sequences,
+    area, barycentric, basu_owen, bits, generators, low_distortion, mesh, sample_format, sequences,
     spherical, uniform, vertices,
 };
 
@@ -372,6 +372,47 @@ impl Mesh {
                     .map(|t| t.map(|k| u32::from(k) % m))
                     .collect();
                 mesh::i32_mesh(positions, &idx, idx.len(), &cap(samples), (*n).into());
+            }
+        }
+    }
+}
+
+/// World-space areas against exact rationals (issue 20): raw vertices, and thin ones
+/// (the third vertex on the line through the first two, moved off it by a relative
+/// `2^-e` of the base, `e` up to 40), where the old Gram form cancelled.
+#[derive(Arbitrary, Debug)]
+pub enum Area {
+    F32([[u32; 3]; 3]),
+    ThinF32([[u32; 3]; 2], u16, u8, [i8; 3]),
+    I32([[i32; 3]; 3]),
+    ThinI32([[i32; 3]; 2], u16, [i8; 3]),
+}
+
+impl Area {
+    #[allow(clippy::cast_possible_truncation)]
+    pub fn check(&self) {
+        match *self {
+            Self::F32(v) => area::check_f32_any(v.map(|p| p.map(f32::from_bits))),
+            Self::ThinF32([a, b], along, e, off) => {
+                let [a, b] = [a, b].map(|p| p.map(|x| f64::from(f32::from_bits(x))));
+                let t = f64::from(along) / 65536.0;
+                let base = (0..3).map(|i| (b[i] - a[i]).powi(2)).sum::<f64>().sqrt();
+                let h = base * 2f64.powi(-i32::from(e % 41));
+                let c: [f64; 3] = core::array::from_fn(|i| {
+                    a[i] + t * (b[i] - a[i]) + h * f64::from(off[i]) / 128.0
+                });
+                let v = [a, b, c].map(|p| p.map(|x| x as f32));
+                area::check_f32_any(v);
+            }
+            Self::I32(v) => area::check_i32(v),
+            Self::ThinI32([a, b], along, off) => {
+                let t = f64::from(along) / 65536.0;
+                let c: [i32; 3] = core::array::from_fn(|i| {
+                    let x = f64::from(a[i]) + t * (f64::from(b[i]) - f64::from(a[i]));
+                    (x as i64 + i64::from(off[i] % 4)).clamp(i32::MIN.into(), i32::MAX.into())
+                        as i32
+                });
+                area::check_i32([a, b, c]);
             }
         }
     }

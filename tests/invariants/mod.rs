@@ -11,6 +11,7 @@
 //! (`fuzz/src/lib.rs`), and call the function in `platforms/no-panic/src/main.rs`.
 #![allow(dead_code)]
 
+pub mod area;
 pub mod barycentric;
 pub mod basu_owen;
 pub mod bits;
