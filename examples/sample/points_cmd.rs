@@ -151,9 +151,8 @@ fn parse(args: &[&str]) -> Result<Options, Error> {
         }
     }
     o.count = count.ok_or_else(|| Error::Usage("--count N is required".into()))?;
-    if o.count == 0 {
-        return Err(Error::Usage("--count must be at least 1".into()));
-    }
+    // `--count 0` prints nothing, as the library's generators yield nothing (pmj02
+    // refuses it below, as the library does: not a supported count).
     if o.sets == 0 {
         return Err(Error::Usage("--sets must be at least 1".into()));
     }

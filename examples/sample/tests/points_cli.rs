@@ -216,7 +216,7 @@ fn bad_arguments_are_explained_with_a_nonzero_exit() {
     for (args, needle) in [
         (&["vdc4"][..], "--count N is required"),
         (&["vdc4", "--count", "x"], "not a non-negative integer"),
-        (&["vdc4", "--count", "0"], "at least 1"),
+        (&["pmj02", "--count", "0"], "power of two"),
         (&["vdc4", "--count", "4", "--sets", "0"], "at least 1"),
         (&["nope", "--count", "4"], "unknown generator"),
         (&["vdc4", "--count", "4", "--frob"], "unknown option"),
@@ -287,4 +287,28 @@ fn seeds_are_accepted_wherever_something_reads_them() {
         .len(),
         4
     );
+}
+
+#[cfg_attr(miri, ignore = "spawns a process")]
+#[test]
+fn a_count_of_zero_prints_nothing_as_the_library_yields_nothing() {
+    // The contract suite's `vdc4-zero`: the library's generators accept 0 points.
+    for g in [
+        "vdc2",
+        "vdc4",
+        "sobol",
+        "stratified",
+        "random",
+        "stratified2d",
+        "random2d",
+        "lattice",
+    ] {
+        let out = run(&[g, "--count", "0"]);
+        assert!(
+            out.status.success(),
+            "{g}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(out.stdout.is_empty() && out.stderr.is_empty(), "{g}");
+    }
 }
