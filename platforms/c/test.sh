@@ -162,6 +162,16 @@ if command -v g++ >/dev/null; then
   fi
 fi
 
+# test/order.c must call every function of the header that returns a status.
+status_fns=$(grep -oE '^int trisample_[a-z0-9_]+' include/trisample.h | cut -c5- | sort -u)
+uncovered=$(comm -23 <(echo "$status_fns") <(grep -oE 'return trisample_[a-z0-9_]+\(' \
+  test/order.c | sed 's/^return //; s/($//' | sort -u))
+if [[ -z $uncovered ]]; then
+  ok "test/order.c calls all $(wc -l <<<"$status_fns") status-returning functions of trisample.h"
+else
+  fail "test/order.c does not call:" $uncovered
+fi
+
 run_all host
 run_all an386
 run_all an385
