@@ -61,14 +61,22 @@ fn det2(a: f64, b: f64, c: f64, d: f64) -> f64 {
     f + e
 }
 
+/// `a − b` per coordinate, in `f64`. (Zipped iterators, not indices: at opt-level "s"
+/// an index in an `array::from_fn` closure kept its bounds check, a panic path the
+/// no-panic link check found.)
+#[inline]
+fn sub<const N: usize>(a: &[f32; N], b: &[f32; N]) -> [f64; N] {
+    let mut out = [0.0; N];
+    for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
+        *o = f64::from(*x) - f64::from(*y);
+    }
+    out
+}
+
 /// The edges `e0 = A − C`, `e1 = B − C` in `f64`.
 #[inline]
 fn edges<const N: usize>(v: &[[f32; N]; 3]) -> [[f64; N]; 2] {
-    let c = v[2].map(f64::from);
-    [
-        core::array::from_fn(|i| f64::from(v[0][i]) - c[i]),
-        core::array::from_fn(|i| f64::from(v[1][i]) - c[i]),
-    ]
+    [sub(&v[0], &v[2]), sub(&v[1], &v[2])]
 }
 
 /// `Σ_{i<j} m_ij(a, b)·m_ij(c, d)`: the inner product of the bivectors `a∧b` and `c∧d`.
@@ -76,9 +84,10 @@ fn edges<const N: usize>(v: &[[f32; N]; 3]) -> [[f64; N]; 2] {
 #[inline]
 fn wedge_dot<const N: usize>(a: &[f64; N], b: &[f64; N], c: &[f64; N], d: &[f64; N]) -> f64 {
     let mut sum = 0.0;
-    for i in 0..N {
-        for j in i + 1..N {
-            sum += det2(a[i], b[j], a[j], b[i]) * det2(c[i], d[j], c[j], d[i]);
+    let rows = a.iter().zip(b).zip(c.iter().zip(d));
+    for (k, ((&ai, &bi), (&ci, &di))) in rows.clone().enumerate() {
+        for ((&aj, &bj), (&cj, &dj)) in rows.clone().skip(k + 1) {
+            sum += det2(ai, bj, aj, bi) * det2(ci, dj, cj, di);
         }
     }
     sum
@@ -92,29 +101,28 @@ pub(crate) fn area_f32<const N: usize>(v: &[[f32; N]; 3]) -> f64 {
     0.5 * libm::sqrt(wedge_dot(&e0, &e1, &e0, &e1))
 }
 
-/// The exact minors of an `i32` triangle, rounded once each to `f64`, combined as
-/// [`wedge_dot`] does.
-#[allow(clippy::cast_precision_loss)] // the one documented rounding of each minor
-fn fixed_minor<const N: usize>(e0: &[i128; N], e1: &[i128; N], i: usize, j: usize) -> f64 {
-    // |e| < 2^32, products < 2^64, differences < 2^65: exact in i128.
-    (e0[i] * e1[j] - e0[j] * e1[i]) as f64
-}
-
 fn fixed_edges<const N: usize>(v: &[[i32; N]; 3]) -> [[i128; N]; 2] {
-    let c = v[2].map(i128::from);
-    [
-        core::array::from_fn(|i| i128::from(v[0][i]) - c[i]),
-        core::array::from_fn(|i| i128::from(v[1][i]) - c[i]),
-    ]
+    let sub = |a: &[i32; N], b: &[i32; N]| {
+        let mut out = [0i128; N];
+        for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
+            *o = i128::from(*x) - i128::from(*y);
+        }
+        out
+    };
+    [sub(&v[0], &v[2]), sub(&v[1], &v[2])]
 }
 
-/// The area of an `i32` triangle in squared raw units (module docs for the bound).
+/// The area of an `i32` triangle in squared raw units (module docs for the bound): each
+/// minor exact in `i128` (`|e| < 2^32`, products `< 2^64`, differences `< 2^65`), then
+/// rounded once to `f64`, squared and summed.
+#[allow(clippy::cast_precision_loss)] // the one documented rounding of each minor
 pub(crate) fn area_i32<const N: usize>(v: &[[i32; N]; 3]) -> f64 {
     let [e0, e1] = fixed_edges(v);
     let mut sum = 0.0;
-    for i in 0..N {
-        for j in i + 1..N {
-            let m = fixed_minor(&e0, &e1, i, j);
+    let rows = e0.iter().zip(&e1);
+    for (k, (&ai, &bi)) in rows.clone().enumerate() {
+        for (&aj, &bj) in rows.clone().skip(k + 1) {
+            let m = (ai * bj - aj * bi) as f64;
             sum += m * m;
         }
     }
@@ -152,16 +160,16 @@ fn project<const N: usize>(e0: &[f64; N], e1: &[f64; N], d: &[f64; N]) -> (f64, 
 /// triangle `v`; `(0, 0)` (the vertex `C`) for a degenerate triangle or a non-finite `p`.
 pub(crate) fn barycentric_f32<const N: usize>(v: &[[f32; N]; 3], p: [f32; N]) -> (f64, f64) {
     let [e0, e1] = edges(v);
-    let d: [f64; N] = core::array::from_fn(|i| f64::from(p[i]) - f64::from(v[2][i]));
-    project(&e0, &e1, &d)
+    project(&e0, &e1, &sub(&p, &v[2]))
 }
 
 /// The barycentrics of the projection of `p` onto the plane of the `i32` triangle `v`
 /// (edges exact in `i128`, then rounded once to `f64`); `(0, 0)` when degenerate.
 #[allow(clippy::cast_precision_loss)] // one rounding per difference, documented
 pub(crate) fn barycentric_i32<const N: usize>(v: &[[i32; N]; 3], p: [i32; N]) -> (f64, f64) {
-    let [e0, e1] = fixed_edges(v).map(|e| e.map(|x| x as f64));
-    let d: [f64; N] = core::array::from_fn(|i| (i128::from(p[i]) - i128::from(v[2][i])) as f64);
+    let to_f64 = |e: [i128; N]| e.map(|x| x as f64);
+    let [e0, e1] = fixed_edges(v).map(to_f64);
+    let [d, _] = fixed_edges(&[p, v[2], v[2]]).map(to_f64);
     project(&e0, &e1, &d)
 }
 
