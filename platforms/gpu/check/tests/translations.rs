@@ -1,0 +1,159 @@
+//! The golden vectors and the translations: the self-check kernel run from WGSL, from
+//! the shipped GLSL (reassembled around the kernel, through naga's GLSL front end) and
+//! from the shipped SPIR-V, each compared with the crate's golden records and with the
+//! crate on 2^16 random requests per op; naga's validation of the shipped GLSL and
+//! SPIR-V; and generated/ current.
+
+use std::sync::OnceLock;
+use trisample_gpu_check::generate::{self, Generated};
+use trisample_gpu_check::{
+    Gpu, check_kernel_wgsl, compare_requests, golden_requests, mixed_requests, run_requests,
+};
+
+fn gpu() -> &'static Gpu {
+    static GPU: OnceLock<Gpu> = OnceLock::new();
+    GPU.get_or_init(|| {
+        let g = Gpu::new();
+        println!("adapter: {}", g.describe());
+        g
+    })
+}
+
+fn generated() -> &'static Generated {
+    static G: OnceLock<Generated> = OnceLock::new();
+    G.get_or_init(generate::generate)
+}
+
+/// The shipped GLSL inside naga's preamble and kernel: a complete compute shader.
+fn reassembled_glsl() -> String {
+    generated().glsl.reassemble(trisample_gpu::GLSL)
+}
+
+fn check_pipeline(which: &str) -> wgpu::ComputePipeline {
+    let gpu = gpu();
+    match which {
+        "wgsl" => gpu.wgsl(&check_kernel_wgsl(), generate::ENTRY),
+        // naga's GLSL front end names the entry point `main`.
+        "glsl" => gpu.pipeline(
+            wgpu::ShaderSource::Glsl {
+                shader: reassembled_glsl().into(),
+                stage: wgpu::naga::ShaderStage::Compute,
+                defines: &[],
+            },
+            "main",
+        ),
+        "spirv" => {
+            let words: Vec<u32> = trisample_gpu::SPIRV_CHECK_KERNEL
+                .chunks_exact(4)
+                .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+                .collect();
+            gpu.pipeline(wgpu::ShaderSource::SpirV(words.into()), generate::ENTRY)
+        }
+        _ => unreachable!(),
+    }
+}
+
+fn golden_through(which: &str) {
+    let golden = golden_requests();
+    assert!(golden.len() >= 200, "only {} golden records", golden.len());
+    let requests: Vec<[u32; 16]> = golden.iter().map(|(_, r, _)| *r).collect();
+    let got = run_requests(gpu(), &check_pipeline(which), &requests);
+    for ((name, r, want), g) in golden.iter().zip(&got) {
+        assert_eq!(
+            &g[..want.len()],
+            &want[..],
+            "{which}: {name} {:08x?}",
+            &r[1..4]
+        );
+    }
+    println!("{which}: {} golden records equal", golden.len());
+}
+
+fn random_through(which: &str) {
+    let requests = mixed_requests(1 << 16, 0x7e57);
+    let got = run_requests(gpu(), &check_pipeline(which), &requests);
+    let n = compare_requests(&requests, &got).unwrap_or_else(|e| panic!("{which}:\n{e}"));
+    println!(
+        "{which}: {n} requests over {} ops equal to the crate",
+        trisample_gpu_check::op::EXACT.len()
+    );
+}
+
+#[test]
+fn golden_vectors_through_wgsl() {
+    golden_through("wgsl");
+    random_through("wgsl");
+}
+
+#[test]
+fn golden_vectors_through_the_shipped_glsl() {
+    golden_through("glsl");
+    random_through("glsl");
+}
+
+#[test]
+fn golden_vectors_through_the_shipped_spirv() {
+    golden_through("spirv");
+    random_through("spirv");
+}
+
+#[test]
+fn the_golden_records_are_the_committed_file() {
+    // The records come from the crate at run time; the committed file is what every
+    // other surface compares with. They must agree (the crate's own test writes it).
+    let mut text = String::new();
+    trisample_golden::write_lines(&mut text).unwrap();
+    let file = include_str!("../../../../tests/golden/vectors.txt");
+    assert_eq!(
+        text, file,
+        "tests/golden/vectors.txt differs from the crate's records"
+    );
+}
+
+#[test]
+fn generated_files_are_current() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../generated");
+    for (name, contents) in generate::FILES.iter().zip(generated().files()) {
+        let committed = std::fs::read(dir.join(name)).unwrap();
+        assert!(
+            committed == contents,
+            "generated/{name} is stale: bash platforms/gpu/generate.sh"
+        );
+    }
+}
+
+#[test]
+fn naga_validates_the_shipped_glsl_and_spirv() {
+    // GLSL: naga's front end parses the reassembled shader; the validator accepts it.
+    let glsl = reassembled_glsl();
+    let mut frontend = naga::front::glsl::Frontend::default();
+    let module = frontend
+        .parse(
+            &naga::front::glsl::Options::from(naga::ShaderStage::Compute),
+            &glsl,
+        )
+        .unwrap_or_else(|e| panic!("glsl: {}", e.emit_to_string(&glsl)));
+    generate::validate(&module).expect("glsl: naga validation");
+    // SPIR-V: parsed back and validated.
+    let module =
+        naga::front::spv::parse_u8_slice(trisample_gpu::SPIRV_CHECK_KERNEL, &Default::default())
+            .expect("spirv: parse");
+    generate::validate(&module).expect("spirv: naga validation");
+    // HLSL and MSL: naga has no front end for them; they are written from the module
+    // the validator accepted (generate::module). Check that each holds every function
+    // once, with its WGSL name.
+    for f in trisample_gpu::FUNCTIONS {
+        let name = f.signature[3..].split('(').next().unwrap();
+        for (lang, src) in [
+            ("glsl", trisample_gpu::GLSL),
+            ("hlsl", trisample_gpu::HLSL),
+            ("msl", trisample_gpu::MSL),
+        ] {
+            let defs = src
+                .lines()
+                .filter(|l| !l.starts_with(' ') && l.contains(&format!(" {name}(")))
+                .count();
+            assert_eq!(defs, 1, "{lang}: {name} defined {defs} times");
+        }
+    }
+}
