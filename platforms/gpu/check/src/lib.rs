@@ -118,7 +118,7 @@ impl Gpu {
     /// 2^22.
     pub fn batch(&self, layout: Layout) -> usize {
         let words = layout.in_words.max(layout.out_words).max(1) as u64;
-        let by_binding = u64::from(self.limits.max_storage_buffer_binding_size) / (4 * words);
+        let by_binding = self.limits.max_storage_buffer_binding_size / (4 * words);
         let by_buffer = self.limits.max_buffer_size / (4 * words);
         let by_groups = 65_535 * u64::from(layout.workgroup);
         by_binding.min(by_buffer).min(by_groups).min(1 << 22) as usize
@@ -138,7 +138,7 @@ impl Gpu {
         layout: Layout,
         input: &[u32],
     ) -> (Vec<u32>, Duration) {
-        assert!(layout.in_words > 0 && input.len() % layout.in_words == 0);
+        assert!(layout.in_words > 0 && input.len().is_multiple_of(layout.in_words));
         let n = input.len() / layout.in_words;
         let batch = self.batch(layout);
         let mut out = Vec::with_capacity(n * layout.out_words);
@@ -457,8 +457,9 @@ pub fn golden_requests() -> Vec<(&'static str, [u32; 16], Vec<u32>)> {
         let req = match r.name {
             "basu_owen::sample" => request(op::BASU_OWEN_SAMPLE, i),
             "basu_owen::invert" => request(op::BASU_OWEN_INVERT, i),
-            "uniform::sample" => request(op::SQUARE_ROOT_SAMPLE, i),
-            "uniform::invert" => request(op::SQUARE_ROOT_INVERT, i),
+            // The square-root map's records, under its first name and its new one.
+            "uniform::sample" | "square_root::sample" => request(op::SQUARE_ROOT_SAMPLE, i),
+            "uniform::invert" | "square_root::invert" => request(op::SQUARE_ROOT_INVERT, i),
             "low_distortion::sample" => request(op::LOW_DISTORTION_SAMPLE, i),
             "low_distortion::invert" => request(op::LOW_DISTORTION_INVERT, i),
             "radical_inverse::van_der_corput_base4" => request(op::VAN_DER_CORPUT_BASE4, i),

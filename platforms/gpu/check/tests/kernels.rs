@@ -143,7 +143,7 @@ fn is_point() {
         let mut b = b;
         let k = (rng.next_u32() % 9) as usize;
         if k < 6 {
-            b[k / 2] = if k % 2 == 0 {
+            b[k / 2] = if k.is_multiple_of(2) {
                 b[k / 2].wrapping_add(1)
             } else {
                 b[k / 2].wrapping_sub(1)
