@@ -5,7 +5,7 @@
 # crate on the golden vectors and on 2^24 inputs each, the shipped GLSL and SPIR-V run
 # and validated, the contract suite's GPU cases, and the renderer example. No adapter
 # is a failure, not a skip. Needs 07-setup-gpu.sh. Cold (wgpu and naga built): about
-# 3 to 4 minutes on the shared 2-core machine; about 1 minute warm.
+# about 8 minutes on the shared 2-core machine (measured while other builds ran); 61 s warm.
 set -euo pipefail
 bash .ci/steps/07-setup-gpu.sh
 cd platforms/gpu

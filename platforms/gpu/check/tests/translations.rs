@@ -1,8 +1,9 @@
 //! The golden vectors and the translations: the self-check kernel run from WGSL, from
 //! the shipped GLSL (reassembled around the kernel, through naga's GLSL front end) and
 //! from the shipped SPIR-V, each compared with the crate's golden records and with the
-//! crate on 2^16 random requests per op; naga's validation of the shipped GLSL and
-//! SPIR-V; and generated/ current.
+//! crate on 2^16 random requests per op; the committed tests/golden/vectors.txt lines
+//! through WGSL; naga's validation of the shipped GLSL and SPIR-V; and generated/
+//! current.
 
 use std::sync::OnceLock;
 use trisample_gpu_check::generate::{self, Generated};
@@ -97,17 +98,59 @@ fn golden_vectors_through_the_shipped_spirv() {
     random_through("spirv");
 }
 
+/// The committed tests/golden/vectors.txt (the crate's records that every surface
+/// compares with), parsed and run through the WGSL self-check kernel: every line of a
+/// family the GPU has.
 #[test]
-fn the_golden_records_are_the_committed_file() {
-    // The records come from the crate at run time; the committed file is what every
-    // other surface compares with. They must agree (the crate's own test writes it).
-    let mut text = String::new();
-    trisample_golden::write_lines(&mut text).unwrap();
+fn the_committed_golden_file_through_wgsl() {
+    use trisample_gpu_check::{op, request};
     let file = include_str!("../../../../tests/golden/vectors.txt");
-    assert_eq!(
-        text, file,
-        "tests/golden/vectors.txt differs from the crate's records"
+    let words = |s: &str| -> Vec<u32> {
+        s.trim_matches(|c| c == '[' || c == ']')
+            .split(", ")
+            .map(|w| u32::from_str_radix(w, 16).unwrap())
+            .collect()
+    };
+    let mut cases = Vec::new();
+    for line in file.lines() {
+        let Some((name, rest)) = line.split_once(' ') else {
+            continue;
+        };
+        let Some((input, output)) = rest.split_once(" -> ") else {
+            continue;
+        };
+        let mut i = words(input);
+        if name == "random::hash32_pair" {
+            // The file records hash32_pair(u, !u) under the input u.
+            i.push(!i[0]);
+        }
+        let o = match name {
+            "basu_owen::sample" => op::BASU_OWEN_SAMPLE,
+            "basu_owen::invert" => op::BASU_OWEN_INVERT,
+            "uniform::sample" | "square_root::sample" => op::SQUARE_ROOT_SAMPLE,
+            "uniform::invert" | "square_root::invert" => op::SQUARE_ROOT_INVERT,
+            "low_distortion::sample" => op::LOW_DISTORTION_SAMPLE,
+            "low_distortion::invert" => op::LOW_DISTORTION_INVERT,
+            "radical_inverse::van_der_corput_base4" => op::VAN_DER_CORPUT_BASE4,
+            "radical_inverse::van_der_corput_base2" => op::VAN_DER_CORPUT_BASE2,
+            "sobol::sobol02" => op::SOBOL02,
+            "random::hash32" => op::HASH32,
+            "random::hash32_pair" => op::HASH32_PAIR,
+            _ => continue,
+        };
+        cases.push((line, request(o, &i), words(output)));
+    }
+    assert!(
+        cases.len() >= 200,
+        "only {} lines of vectors.txt ran",
+        cases.len()
     );
+    let requests: Vec<[u32; 16]> = cases.iter().map(|(_, r, _)| *r).collect();
+    let got = run_requests(gpu(), &check_pipeline("wgsl"), &requests);
+    for ((line, _, want), g) in cases.iter().zip(&got) {
+        assert_eq!(&g[..want.len()], &want[..], "vectors.txt: {line}");
+    }
+    println!("vectors.txt: {} lines equal on the GPU", cases.len());
 }
 
 #[test]
