@@ -4,7 +4,7 @@
 # then the checks through wgpu on lavapipe: every function of trisample.wgsl against the
 # crate on the golden vectors and on 2^24 inputs each, the shipped GLSL and SPIR-V run
 # and validated, the contract suite's GPU cases, and the renderer example. No adapter
-# is a failure, not a skip. Needs 07-setup-gpu.sh. Cold (wgpu and naga built): about
+# is a failure, not a skip. Needs 07-setup-gpu.sh. Cold (wgpu and naga built):
 # about 8 minutes on the shared 2-core machine (measured while other builds ran); 61 s warm.
 set -euo pipefail
 bash .ci/steps/07-setup-gpu.sh
