@@ -325,7 +325,11 @@ fn run_case(c: &Case) -> Ran {
             let message = run_args(c, &["map", "spherical", "--tri", &tri])
                 .expect_err(&format!("{}: expected error {kind}", c.id));
             let first = message.lines().next().unwrap_or("");
-            assert!(first.starts_with("--tri: "), "{}: names --tri: {message}", c.id);
+            assert!(
+                first.starts_with("--tri: "),
+                "{}: names --tri: {message}",
+                c.id
+            );
             let (words, crate_error) = match kind {
                 "zero_length" => ("zero vector", SphericalTriangleError::ZeroLength),
                 "non_finite" => ("not finite", SphericalTriangleError::NonFinite),
