@@ -15,6 +15,7 @@ use fixed::types::{U0F32, U0F64};
 /// Why a triple or pair of coordinates was refused by a `Barycentric` constructor.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum BarycentricError {
     /// The three coordinates do not add up to exactly one.
     SumNotOne,

@@ -6,40 +6,44 @@
 //! loop, faster by computing in 16-bit lanes; it is tested equal to the scalar map on
 //! every `u32`.)
 
-/// The input and output slices of a batch call had different lengths.
+/// A caller's buffer has the wrong length: the crate's one length and capacity error.
+///
+/// A batch call's output must be exactly as long as its input (`needed` is the input's
+/// length); a table, scratch buffer or fixed capacity must hold at least `needed`
+/// elements (counts beyond `usize` saturate at `usize::MAX`). Nothing is written then.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct LengthMismatch {
-    /// Length of the input slice.
-    pub input: usize,
-    /// Length of the output slice.
-    pub output: usize,
+pub struct LengthError {
+    /// The length the call needs.
+    pub needed: usize,
+    /// The length it was given.
+    pub given: usize,
 }
 
-impl core::fmt::Display for LengthMismatch {
+impl core::fmt::Display for LengthError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         write!(
             f,
-            "input has {} elements but output has room for {}",
-            self.input, self.output
+            "a buffer of {} elements where {} are needed",
+            self.given, self.needed
         )
     }
 }
 
-impl core::error::Error for LengthMismatch {}
+impl core::error::Error for LengthError {}
 
-/// `out[i] = f(input[i])` for every `i`, or [`LengthMismatch`] (writing nothing) when
+/// `out[i] = f(input[i])` for every `i`, or [`LengthError`] (writing nothing) when
 /// the lengths differ.
 #[inline]
 pub(crate) fn map_slice<I: Copy, O>(
     input: &[I],
     out: &mut [O],
     f: impl Fn(I) -> O,
-) -> Result<(), LengthMismatch> {
+) -> Result<(), LengthError> {
     if input.len() != out.len() {
-        return Err(LengthMismatch {
-            input: input.len(),
-            output: out.len(),
+        return Err(LengthError {
+            needed: input.len(),
+            given: out.len(),
         });
     }
     for (o, &i) in out.iter_mut().zip(input) {

@@ -6,14 +6,14 @@
 //!
 //! ```
 //! use trisample::generators::pmj::{self, Variant};
-//! use trisample::{Barycentric, Error, LengthMismatch, basu_owen};
+//! use trisample::{Barycentric, BasuOwen, Error, LengthError, Mapping, basu_owen};
 //!
 //! fn points(out: &mut [Barycentric]) -> Result<(), Error> {
 //!     let mut samples = [[0u32; 2]; 16];
 //!     let mut scratch = [0u32; 64];
-//!     pmj::fill(Variant::Pmj02, 7, &mut samples, &mut scratch)?; // PmjError
+//!     pmj::points_into(&mut samples, &mut scratch, Variant::Pmj02, 7)?; // PmjError
 //!     let u: [u32; 16] = core::array::from_fn(|i| samples[i][0]);
-//!     basu_owen::sample_slice(&u, out)?; // LengthMismatch
+//!     BasuOwen::sample_slice(&u, out)?; // LengthError
 //!     Ok(())
 //! }
 //! let mut out = [basu_owen::sample(0); 16];
@@ -21,12 +21,12 @@
 //! let mut short = [basu_owen::sample(0); 3];
 //! assert_eq!(
 //!     points(&mut short),
-//!     Err(Error::LengthMismatch(LengthMismatch { input: 16, output: 3 }))
+//!     Err(Error::Length(LengthError { needed: 16, given: 3 }))
 //! );
 //! ```
 
 use crate::barycentric::BarycentricError;
-use crate::batch::LengthMismatch;
+use crate::batch::LengthError;
 use crate::generators::GeneratorError;
 use crate::generators::pmj::PmjError;
 use crate::mesh::MeshError;
@@ -38,8 +38,8 @@ use crate::triangle::world::TriangleError;
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum Error {
-    /// A batch call's input and output slices differ in length.
-    LengthMismatch(LengthMismatch),
+    /// A buffer has the wrong length: a batch call's output, a table or a scratch buffer.
+    Length(LengthError),
     /// A `Barycentric` constructor refused its coordinates.
     Barycentric(BarycentricError),
     /// A generator could not produce what was asked.
@@ -70,10 +70,13 @@ macro_rules! from {
             }
         }
 
+        // Display is the family error's message, so `source` is the family error's
+        // own source (none today), not the family error: an error report would print
+        // its message twice otherwise.
         impl core::error::Error for Error {
             fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
                 match self {
-                    $(Self::$variant(e) => Some(e),)*
+                    $(Self::$variant(e) => core::error::Error::source(e),)*
                 }
             }
         }
@@ -81,7 +84,7 @@ macro_rules! from {
 }
 
 from!(
-    LengthMismatch(LengthMismatch),
+    Length(LengthError),
     Barycentric(BarycentricError),
     Generator(GeneratorError),
     Pmj(PmjError),
@@ -97,17 +100,17 @@ mod tests {
     use std::string::ToString;
 
     #[test]
-    fn every_family_error_converts_and_keeps_its_message_and_source() {
+    fn every_family_error_converts_keeps_its_message_and_does_not_repeat_it_as_source() {
         let cases: [(Error, std::string::String); 7] = [
             (
-                LengthMismatch {
-                    input: 1,
-                    output: 2,
+                LengthError {
+                    needed: 1,
+                    given: 2,
                 }
                 .into(),
-                LengthMismatch {
-                    input: 1,
-                    output: 2,
+                LengthError {
+                    needed: 1,
+                    given: 2,
                 }
                 .to_string(),
             ),
@@ -135,7 +138,8 @@ mod tests {
         ];
         for (e, message) in cases {
             assert_eq!(e.to_string(), message);
-            assert_eq!(core::error::Error::source(&e).unwrap().to_string(), message);
+            // Display carries the message, so source() must not repeat it.
+            assert!(core::error::Error::source(&e).is_none());
         }
     }
 }

@@ -12,15 +12,15 @@ mod batch;
 pub mod bits;
 mod error;
 mod float_math;
-mod geometry;
 pub mod generators;
+mod geometry;
 pub mod mesh;
 mod sample_format;
 pub mod spherical;
 pub mod triangle;
 
 pub use barycentric::{Barycentric, Barycentric64, BarycentricError};
-pub use batch::LengthMismatch;
+pub use batch::LengthError;
 pub use error::Error;
 pub use fixed;
 /// The `heapless` the generators' `heapless::Vec` helpers use (version 0.9), so that a
@@ -28,6 +28,6 @@ pub use fixed;
 pub use heapless;
 pub use mesh::{Mesh, MeshError, MeshSample};
 pub use sample_format::{sample_from_f32, sample_from_f64, sample_to_f32};
-pub use triangle::mapping::Mapping;
+pub use triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, Mapping, SquareRoot};
 pub use triangle::world::{FixedTriangle, Triangle, TriangleError};
-pub use triangle::{basu_owen, light_choice, low_distortion, square_root, uniform, vertices};
+pub use triangle::{basu_owen, light_choice, low_distortion, square_root, vertices};

@@ -78,13 +78,14 @@
 //! [`FixedTriangle::point`]: crate::FixedTriangle::point
 
 use crate::barycentric::Barycentric64;
-use crate::batch::{LengthMismatch, map_slice};
-use crate::triangle::basu_owen;
+use crate::batch::{LengthError, map_slice};
+use crate::triangle::mapping::{BasuOwen64, Mapping};
 use crate::triangle::vertices::combine_f32;
 
 /// Why a mesh cannot be prepared or a mesh call cannot proceed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum MeshError {
     /// The mesh has no triangles.
     Empty,
@@ -104,13 +105,8 @@ pub enum MeshError {
         /// How many positions there are.
         positions: usize,
     },
-    /// A caller-provided buffer is shorter than needed.
-    BufferTooSmall {
-        /// The length needed.
-        needed: u64,
-        /// The length provided.
-        len: usize,
-    },
+    /// A caller-provided buffer (table, counts, output) is shorter than needed.
+    Length(LengthError),
 }
 
 impl core::fmt::Display for MeshError {
@@ -129,9 +125,7 @@ impl core::fmt::Display for MeshError {
                 f,
                 "triangle {triangle} uses vertex {index}, but there are {positions} positions"
             ),
-            Self::BufferTooSmall { needed, len } => {
-                write!(f, "a buffer has {len} elements but {needed} are needed")
-            }
+            Self::Length(e) => write!(f, "{e}"),
         }
     }
 }
@@ -193,16 +187,8 @@ impl Vertex for [i32; 3] {
     }
 
     #[inline]
-    #[allow(clippy::cast_possible_truncation)] // in the bounding box: fits i32
     fn point(b: Barycentric64, t: &[Self; 3]) -> Self {
-        let w = b.to_bits().map(i128::from);
-        core::array::from_fn(|i| {
-            let get = |v: &[i32; 3]| v.get(i).map_or(0, |&x| i128::from(x));
-            // |each product| < 2^95, the weights sum to 2^64: |sum| ≤ 2^95.
-            let sum = w[0] * get(&t[0]) + w[1] * get(&t[1]) + w[2] * get(&t[2]);
-            let rounded = (sum + (1 << 63)) >> 64;
-            rounded.clamp(i128::from(i32::MIN), i128::from(i32::MAX)) as i32
-        })
+        crate::triangle::vertices::point_64(b, t)
     }
 }
 
@@ -237,7 +223,7 @@ impl<'a, V: Vertex> Mesh<'a, V> {
     ///
     /// # Errors
     /// In this order: [`MeshError::Empty`] without triangles,
-    /// [`MeshError::BufferTooSmall`] for a short table, then for the first triangle
+    /// [`MeshError::Length`] for a short table, then for the first triangle
     /// with a bad corner [`MeshError::IndexOutOfRange`] or
     /// [`MeshError::NonFiniteVertex`], and [`MeshError::ZeroArea`] when the total area
     /// is zero.
@@ -253,10 +239,10 @@ impl<'a, V: Vertex> Mesh<'a, V> {
         }
         let len = table.len();
         let Some(table) = table.get_mut(..table_len(t)) else {
-            return Err(MeshError::BufferTooSmall {
-                needed: t as u64,
-                len,
-            });
+            return Err(MeshError::Length(LengthError {
+                needed: t,
+                given: len,
+            }));
         };
         // Pass 1: validate, total area.
         let mut total = 0.0f64;
@@ -372,7 +358,8 @@ impl<'a, V: Vertex> Mesh<'a, V> {
     /// the end (not reachable from [`sample`](Self::sample)).
     #[must_use]
     pub fn sample_triangle(&self, triangle: usize, s: u64) -> MeshSample<V> {
-        let barycentric = basu_owen::sample_64(s);
+        // The 64-bit Basu–Owen map through the one `Mapping` trait every world type uses.
+        let barycentric = BasuOwen64::sample(s);
         // Every triangle was checked by `new`, so the first choice is always `Some`.
         let corners = self
             .triangle(triangle)
@@ -397,8 +384,8 @@ impl<'a, V: Vertex> Mesh<'a, V> {
     /// [`sample`](Self::sample) over a slice.
     ///
     /// # Errors
-    /// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
-    pub fn sample_slice(&self, u: &[u64], out: &mut [MeshSample<V>]) -> Result<(), LengthMismatch> {
+    /// [`LengthError`] when the lengths differ; `out` is then left untouched.
+    pub fn sample_slice(&self, u: &[u64], out: &mut [MeshSample<V>]) -> Result<(), LengthError> {
         map_slice(u, out, |u| self.sample(u))
     }
 
@@ -407,15 +394,15 @@ impl<'a, V: Vertex> Mesh<'a, V> {
     /// counts sum to `n` exactly; a zero-area triangle gets none.
     ///
     /// # Errors
-    /// [`MeshError::BufferTooSmall`] when `counts` is shorter than the triangle count.
+    /// [`MeshError::Length`] when `counts` is shorter than the triangle count.
     pub fn apportion(&self, n: u64, counts: &mut [u64]) -> Result<(), MeshError> {
         let t = self.triangle_count();
         let len = counts.len();
         let Some(counts) = counts.get_mut(..t) else {
-            return Err(MeshError::BufferTooSmall {
-                needed: t as u64,
-                len,
-            });
+            return Err(MeshError::Length(LengthError {
+                needed: t,
+                given: len,
+            }));
         };
         let mask = u128::from(TOTAL - 1);
         let product = |i: usize| u128::from(n) * u128::from(self.weight(i));
@@ -468,7 +455,7 @@ impl<'a, V: Vertex> Mesh<'a, V> {
     /// sample `0`). Returns `n`; only `out[..n]` is written.
     ///
     /// # Errors
-    /// [`MeshError::BufferTooSmall`] when `counts` is shorter than the triangle count
+    /// [`MeshError::Length`] when `counts` is shorter than the triangle count
     /// or `out` shorter than `n`.
     #[allow(clippy::cast_possible_truncation)] // quotients below 2^64, n ≤ out.len()
     pub fn sample_exact(
@@ -479,10 +466,11 @@ impl<'a, V: Vertex> Mesh<'a, V> {
         out: &mut [MeshSample<V>],
     ) -> Result<usize, MeshError> {
         if (out.len() as u64) < n {
-            return Err(MeshError::BufferTooSmall {
-                needed: n,
-                len: out.len(),
-            });
+            return Err(MeshError::Length(LengthError {
+                // A count beyond usize fits no buffer: saturate.
+                needed: usize::try_from(n).unwrap_or(usize::MAX),
+                given: out.len(),
+            }));
         }
         self.apportion(n, counts)?;
         let mut slots = out.iter_mut();

@@ -97,7 +97,8 @@ fn the_slice_form_equals_the_scalar_map_on_all_u32() {
                     inputs.clear();
                     inputs.extend((start..start + n).map(|u| u as u32));
                     let out = &mut out[..n as usize];
-                    basu_owen::sample_slice(&inputs, out).unwrap();
+                    <trisample::BasuOwen as trisample::Mapping>::sample_slice(&inputs, out)
+                        .unwrap();
                     let [s0, s1, s2] = &mut soa;
                     let n = n as usize;
                     basu_owen::sample_slice_soa(

@@ -3,18 +3,18 @@
 
 mod common;
 
-use trisample::{Barycentric, Barycentric64, LengthMismatch, basu_owen};
+use trisample::{Barycentric, Barycentric64, LengthError, basu_owen};
 
 #[test]
 fn slices_equal_the_scalar_map_element_wise() {
     let samples: Vec<u32> = common::random_u32s(5, 1000).chain([0, u32::MAX]).collect();
     let mut points = vec![basu_owen::sample(0); samples.len()];
-    basu_owen::sample_slice(&samples, &mut points).unwrap();
+    <trisample::BasuOwen as trisample::Mapping>::sample_slice(&samples, &mut points).unwrap();
     for (&u, p) in samples.iter().zip(&points) {
         assert_eq!(*p, basu_owen::sample(u));
     }
     let mut back = vec![0u32; samples.len()];
-    basu_owen::invert_slice(&points, &mut back).unwrap();
+    <trisample::BasuOwen as trisample::Mapping>::invert_slice(&points, &mut back).unwrap();
     assert_eq!(back, samples);
 
     let floats: Vec<f32> = samples
@@ -36,9 +36,10 @@ fn slices_equal_the_scalar_map_element_wise() {
         .map(|&u| u64::from(u) << 32 | u64::from(!u))
         .collect();
     let mut wide_points = vec![basu_owen::sample_64(0); wide.len()];
-    basu_owen::sample_64_slice(&wide, &mut wide_points).unwrap();
+    <trisample::BasuOwen64 as trisample::Mapping>::sample_slice(&wide, &mut wide_points).unwrap();
     let mut wide_back = vec![0u64; wide.len()];
-    basu_owen::invert_64_slice(&wide_points, &mut wide_back).unwrap();
+    <trisample::BasuOwen64 as trisample::Mapping>::invert_slice(&wide_points, &mut wide_back)
+        .unwrap();
     assert_eq!(wide_back, wide);
 }
 
@@ -47,48 +48,48 @@ fn mismatched_lengths_are_refused_and_nothing_is_written() {
     let sentinel = basu_owen::sample(12345);
     let mut out = [sentinel; 3];
     assert_eq!(
-        basu_owen::sample_slice(&[1, 2], &mut out),
-        Err(LengthMismatch {
-            input: 2,
-            output: 3
+        <trisample::BasuOwen as trisample::Mapping>::sample_slice(&[1, 2], &mut out),
+        Err(LengthError {
+            needed: 2,
+            given: 3
         })
     );
     assert_eq!(out, [sentinel; 3]);
     let mut short = [0u32; 1];
     let points: [Barycentric; 2] = [sentinel; 2];
     assert_eq!(
-        basu_owen::invert_slice(&points, &mut short),
-        Err(LengthMismatch {
-            input: 2,
-            output: 1
+        <trisample::BasuOwen as trisample::Mapping>::invert_slice(&points, &mut short),
+        Err(LengthError {
+            needed: 2,
+            given: 1
         })
     );
     assert_eq!(short, [0]);
     let (mut x, mut y, mut z) = ([7u32; 2], [7u32; 3], [7u32; 2]);
     assert_eq!(
         basu_owen::sample_slice_soa(&[1, 2], [&mut x, &mut y, &mut z]),
-        Err(LengthMismatch {
-            input: 2,
-            output: 3
+        Err(LengthError {
+            needed: 2,
+            given: 3
         })
     );
     assert_eq!((x, y, z), ([7; 2], [7; 3], [7; 2]));
     let mut f = [[9.0f32; 3]; 0];
     assert_eq!(
         basu_owen::sample_f32_slice(&[0.5], &mut f),
-        Err(LengthMismatch {
-            input: 1,
-            output: 0
+        Err(LengthError {
+            needed: 1,
+            given: 0
         })
     );
     let mut w: [Barycentric64; 0] = [];
-    assert!(basu_owen::sample_64_slice(&[], &mut w).is_ok());
+    assert!(<trisample::BasuOwen64 as trisample::Mapping>::sample_slice(&[], &mut w).is_ok());
     assert_eq!(
-        LengthMismatch {
-            input: 2,
-            output: 1
+        LengthError {
+            needed: 2,
+            given: 1
         }
         .to_string(),
-        "input has 2 elements but output has room for 1"
+        "a buffer of 1 elements where 2 are needed"
     );
 }

@@ -65,7 +65,9 @@ fn count(arg: &[&str]) -> Result<usize, NotApplicable> {
 fn generator_kind(e: GeneratorError) -> &'static str {
     match e {
         GeneratorError::IndexOverflow => "index_overflow",
-        GeneratorError::CapacityExceeded | GeneratorError::LengthMismatch(_) => "length",
+        GeneratorError::Length(_) => "length",
+        GeneratorError::Ended { .. } => "ended",
+        _ => "undocumented",
     }
 }
 
@@ -86,6 +88,7 @@ fn run(op: &str, args: &[&str]) -> Result<Outcome, NotApplicable> {
         "triangle_area" => match Triangle::new(vertices(&f32s(args)?)) {
             Ok(t) => Outcome::Value(t.area().into()),
             Err(TriangleError::NonFinite) => Outcome::Error("non_finite"),
+            Err(_) => Outcome::Error("undocumented"),
         },
         "triangle_roundtrip" => {
             let v = f32s(&args[..9])?;
@@ -93,27 +96,29 @@ fn run(op: &str, args: &[&str]) -> Result<Outcome, NotApplicable> {
             match Triangle::new(vertices(&v)) {
                 Ok(t) => Outcome::Words(vec![t.invert::<BasuOwen>(t.sample::<BasuOwen>(u))]),
                 Err(TriangleError::NonFinite) => Outcome::Error("non_finite"),
+                Err(_) => Outcome::Error("undocumented"),
             }
         }
         "fixed_triangle_area" => Outcome::Value(FixedTriangle::new(vertices(&i32s(args)?)).area()),
         "spherical_solid_angle" => {
             let [a, b, c] = vertices(&f32s(args)?);
-            match SphericalTriangle::new(a, b, c) {
+            match SphericalTriangle::new([a, b, c]) {
                 Ok(t) => Outcome::Value(t.solid_angle().into()),
                 Err(SphericalTriangleError::NonFinite) => Outcome::Error("non_finite"),
                 Err(SphericalTriangleError::ZeroLength) => Outcome::Error("zero_length"),
+                Err(_) => Outcome::Error("undocumented"),
             }
         }
         "van_der_corput4" => {
             let mut out = vec![0; count(args)?];
-            match VanDerCorput4::new().fill(0, &mut out) {
+            match VanDerCorput4::new().points_from(0, &mut out) {
                 Ok(()) => Outcome::Count(out.len()),
                 Err(e) => Outcome::Error(generator_kind(e)),
             }
         }
         "sobol02" => {
             let mut out = vec![[0; 2]; count(args)?];
-            match Sobol02::new().fill(0, &mut out) {
+            match Sobol02::new().points_from(0, &mut out) {
                 Ok(()) => Outcome::Count(out.len()),
                 Err(e) => Outcome::Error(generator_kind(e)),
             }
@@ -127,11 +132,11 @@ fn run(op: &str, args: &[&str]) -> Result<Outcome, NotApplicable> {
             if out.len() != n {
                 return Ok(Outcome::Error("unsupported_count"));
             }
-            match pmj::fill(Variant::Pmj02, 0, &mut out, &mut scratch) {
+            match pmj::points_into(&mut out, &mut scratch, Variant::Pmj02, 0) {
                 Ok(()) => Outcome::Count(n),
                 Err(PmjError::UnsupportedCount(_)) => Outcome::Error("unsupported_count"),
-                Err(PmjError::ScratchTooSmall { .. }) => Outcome::Error("scratch_too_small"),
-                Err(PmjError::NoValidStratum { .. }) => Outcome::Error("no_valid_stratum"),
+                Err(PmjError::Length(_)) => Outcome::Error("scratch_too_small"),
+                Err(_) => Outcome::Error("no_valid_stratum"),
             }
         }
         "light_choice" => {
@@ -150,6 +155,7 @@ fn run(op: &str, args: &[&str]) -> Result<Outcome, NotApplicable> {
             Outcome::Choice(match choose(&light, point, normal, samples) {
                 Choice::BasuOwen => "basu-owen",
                 Choice::SquareRoot => "square-root",
+                _ => "undocumented",
             })
         }
         other => panic!("cases.txt: unknown op {other}"),

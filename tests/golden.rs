@@ -159,7 +159,7 @@ use invariants::spherical::{D3, cross, dot, unit};
 fn spherical_reference(input: &[u32]) -> ([D3; 3], trisample::spherical::SphericalTriangle) {
     let v: [[f32; 3]; 3] =
         std::array::from_fn(|k| std::array::from_fn(|i| f32::from_bits(input[3 * k + i])));
-    let tri = trisample::spherical::SphericalTriangle::new(v[0], v[1], v[2]).expect("valid");
+    let tri = trisample::spherical::SphericalTriangle::new([v[0], v[1], v[2]]).expect("valid");
     (tri.vertices().map(|p| unit(p.map(f64::from))), tri)
 }
 
@@ -253,7 +253,7 @@ fn every_golden_line_agrees_with_an_independent_reference() {
                 assert_eq!(s & 0xff, 0, "{line}: not on the 2^-24 grid");
                 check_cell([p0, p1, p2].map(u128::from), (s >> 8).into(), 12, 32);
             }
-            "uniform::sample" => {
+            "square_root::sample" => {
                 // b0 = 1 - √u0, b1 = u1·√u0 at the cell midpoints (u + ½)/2^32, in f64
                 // (error ~1e-6 units): within ½ unit (¾ at u0 = MAX) and 1 unit.
                 let u = [0, 1].map(|i| (f64::from(input[i]) + 0.5) / 4_294_967_296.0);
@@ -265,7 +265,7 @@ fn every_golden_line_agrees_with_an_independent_reference() {
                 }
                 assert_eq!(output.iter().map(|&x| u64::from(x)).sum::<u64>(), 1 << 32);
             }
-            "uniform::invert" => {
+            "square_root::invert" => {
                 // ⌊s²/2^32⌋ and ⌊b1·2^32/s⌋ (saturated), s = b1 + b2, in exact integers.
                 let s = u128::from(input[1]) + u128::from(input[2]);
                 let u0 = (s * s) >> 32;
@@ -433,7 +433,7 @@ fn every_golden_line_agrees_with_an_independent_reference() {
     }
     // The spherical triangles cover each construction.
     let kinds = trisample_golden::SPHERICAL_TRIANGLES.map(|v| {
-        let t = trisample::spherical::SphericalTriangle::new(v[0], v[1], v[2]).unwrap();
+        let t = trisample::spherical::SphericalTriangle::new([v[0], v[1], v[2]]).unwrap();
         (
             t.uses_planar_fallback(),
             t.uses_hemisphere_fallback(),

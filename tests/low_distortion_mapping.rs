@@ -6,7 +6,7 @@ mod mapping_common;
 use mapping_common::{assert_uniform_over_cells, max_mean, sample_pairs};
 use proptest::prelude::*;
 use trisample::generators::random::Pcg32;
-use trisample::{Barycentric, LengthMismatch, low_distortion, sample_to_f32};
+use trisample::{Barycentric, LengthError, low_distortion, sample_to_f32};
 
 /// Heitz's formula in exact rationals: `[b0, b1, b2]` in units of `2^-33`.
 fn heitz_exact(u: [u32; 2]) -> [i128; 3] {
@@ -116,7 +116,7 @@ fn fixed_point_and_f32_agree() {
 fn slices_are_the_scalar_map() {
     let input = sample_pairs(14, 100);
     let mut out = vec![low_distortion::sample([0, 0]); input.len()];
-    low_distortion::sample_slice(&input, &mut out).unwrap();
+    <trisample::LowDistortion as trisample::Mapping>::sample_slice(&input, &mut out).unwrap();
     assert!(
         input
             .iter()
@@ -124,13 +124,13 @@ fn slices_are_the_scalar_map() {
             .all(|(&u, &b)| low_distortion::sample(u) == b)
     );
     let mut back = vec![[0u32; 2]; out.len()];
-    low_distortion::invert_slice(&out, &mut back).unwrap();
+    <trisample::LowDistortion as trisample::Mapping>::invert_slice(&out, &mut back).unwrap();
     assert!(back.iter().zip(&input).all(|(&v, &u)| v == effective(u)));
     assert_eq!(
-        low_distortion::invert_slice(&out[1..], &mut back),
-        Err(LengthMismatch {
-            input: input.len() - 1,
-            output: input.len()
+        <trisample::LowDistortion as trisample::Mapping>::invert_slice(&out[1..], &mut back),
+        Err(LengthError {
+            needed: input.len() - 1,
+            given: input.len()
         })
     );
 }

@@ -273,17 +273,26 @@ fn every_bad_mesh_gets_its_error() {
     );
     assert_eq!(
         Mesh::new(&pos, &[[0, 1, 2]; 3], &mut table).unwrap_err(),
-        MeshError::BufferTooSmall { needed: 3, len: 2 }
+        MeshError::Length(trisample::LengthError {
+            needed: 3,
+            given: 2
+        })
     );
     let m = Mesh::new(&pos, &ok, &mut table).unwrap();
     assert_eq!(
         m.apportion(5, &mut []).unwrap_err(),
-        MeshError::BufferTooSmall { needed: 1, len: 0 }
+        MeshError::Length(trisample::LengthError {
+            needed: 1,
+            given: 0
+        })
     );
     let mut out = [m.sample(0); 4];
     assert_eq!(
         m.sample_exact(5, 0, &mut [0], &mut out).unwrap_err(),
-        MeshError::BufferTooSmall { needed: 5, len: 4 }
+        MeshError::Length(trisample::LengthError {
+            needed: 5,
+            given: 4
+        })
     );
     // Messages name the problem; the crate error wraps them.
     let e = Error::from(MeshError::IndexOutOfRange {
@@ -295,7 +304,8 @@ fn every_bad_mesh_gets_its_error() {
         e.to_string(),
         "triangle 1 uses vertex 3, but there are 3 positions"
     );
-    assert!(core::error::Error::source(&e).is_some());
+    // Display carries the message, so the source does not repeat it.
+    assert!(core::error::Error::source(&e).is_none());
     // i32 meshes: the same structural errors.
     let ipos = [[0i32, 0, 0], [5, 0, 0], [0, 5, 0]];
     let mut t1 = [0u64; 1];

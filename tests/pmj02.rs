@@ -11,10 +11,10 @@ use trisample::generators::Sequence;
 use trisample::generators::pmj::{self, Pmj02Iter, Variant};
 use trisample::generators::sobol::Sobol02;
 
-fn generate(variant: Variant, seed: u64, count: usize) -> Vec<[u32; 2]> {
+fn generate(variant: Variant, seed: u32, count: usize) -> Vec<[u32; 2]> {
     let mut out = vec![[0u32; 2]; count];
     let mut scratch = vec![0u32; pmj::scratch_words(count, variant)];
-    pmj::fill(variant, seed, &mut out, &mut scratch).expect("generation succeeds");
+    pmj::points_into(&mut out, &mut scratch, variant, seed).expect("generation succeeds");
     out
 }
 
@@ -42,7 +42,7 @@ fn assert_net(points: &[[u32; 2]], what: &str) {
 #[test]
 fn every_power_of_two_prefix_is_a_02_net() {
     for variant in [Variant::Pmj02, Variant::Pmj02Bn] {
-        for seed in [0u64, 1, 2, 0xdead_beef_cafe] {
+        for seed in [0u32, 1, 2, 0xdead_beef] {
             let points = generate(variant, seed, 1 << 16);
             for m in 0..=16 {
                 assert_net(&points[..1 << m], &format!("{variant:?} seed {seed}"));
@@ -54,7 +54,7 @@ fn every_power_of_two_prefix_is_a_02_net() {
 #[test]
 fn many_seeds_4096_points_are_nets() {
     for variant in [Variant::Pmj02, Variant::Pmj02Bn] {
-        for seed in 0..64u64 {
+        for seed in 0..64u32 {
             let points = generate(variant, seed, 4096);
             for m in 0..=12 {
                 assert_net(&points[..1 << m], &format!("{variant:?} seed {seed}"));
@@ -78,19 +78,17 @@ fn a_shorter_run_is_a_prefix_of_a_longer_one_and_seeds_are_deterministic() {
 }
 
 #[test]
-fn iterator_yields_what_fill_writes_and_heapless_vec_agrees() {
+fn iterator_yields_what_points_into_writes() {
     let filled = generate(Variant::Pmj02Bn, 9, 256);
     let mut out = [[0u32; 2]; 256];
     let mut scratch = vec![0u32; pmj::scratch_words(256, Variant::Pmj02Bn)];
-    let yielded: Vec<[u32; 2]> = Pmj02Iter::new(Variant::Pmj02Bn, 9, &mut out, &mut scratch)
+    let yielded: Vec<[u32; 2]> = Pmj02Iter::new(&mut out, &mut scratch, Variant::Pmj02Bn, 9)
         .unwrap()
         .collect();
     assert_eq!(yielded, filled);
     assert_eq!(&out[..], &filled[..]);
-    let v = pmj::to_vec::<256>(Variant::Pmj02Bn, 9, &mut scratch).unwrap();
-    assert_eq!(&v[..], &filled[..]);
     let mut small = [0u32; 4];
-    assert!(pmj::to_vec::<256>(Variant::Pmj02Bn, 9, &mut small).is_err());
+    assert!(Pmj02Iter::new(&mut out, &mut small, Variant::Pmj02Bn, 9).is_err());
 }
 
 /// Toroidal nearest-neighbour distances (in units of the unit square), brute force.
@@ -124,7 +122,7 @@ fn nn_distances(points: &[[u32; 2]]) -> Vec<f64> {
 }
 
 /// (mean, min) NN distance in units of `1/sqrt(N)`, averaged over `seeds`.
-fn nn_stats(points_for_seed: impl Fn(u64) -> Vec<[u32; 2]>, seeds: &[u64]) -> (f64, f64) {
+fn nn_stats(points_for_seed: impl Fn(u32) -> Vec<[u32; 2]>, seeds: &[u32]) -> (f64, f64) {
     let (mut mean, mut min) = (0.0, 0.0);
     for &seed in seeds {
         let points = points_for_seed(seed);
@@ -137,22 +135,22 @@ fn nn_stats(points_for_seed: impl Fn(u64) -> Vec<[u32; 2]>, seeds: &[u64]) -> (f
     (mean / k, min / k)
 }
 
-fn random_points(seed: u64, count: usize) -> Vec<[u32; 2]> {
+fn random_points(seed: u32, count: usize) -> Vec<[u32; 2]> {
     let mut rng = trisample::generators::random::Pcg32::from_seed(seed);
     (0..count)
         .map(|_| [rng.next_u32(), rng.next_u32()])
         .collect()
 }
 
-fn sobol_points(seed: u64, count: usize) -> Vec<[u32; 2]> {
+fn sobol_points(seed: u32, count: usize) -> Vec<[u32; 2]> {
     let mut out = vec![[0u32; 2]; count];
-    Sobol02::owen(seed as u32).fill(0, &mut out).unwrap();
+    Sobol02::owen(seed).points_from(0, &mut out).unwrap();
     out
 }
 
 #[test]
 fn blue_noise_variant_spreads_points_apart() {
-    let seeds: Vec<u64> = (0..8).collect();
+    let seeds: Vec<u32> = (0..8).collect();
     for count in [1024usize, 4096] {
         let bn = nn_stats(|s| generate(Variant::Pmj02Bn, s, count), &seeds);
         let plain = nn_stats(|s| generate(Variant::Pmj02, s, count), &seeds);
@@ -205,7 +203,7 @@ fn blue_noise_variant_spreads_points_apart() {
 #[test]
 fn goal_3_min_distance_at_1024_points() {
     const N: usize = 1024;
-    let ratio = |seeds: &[u64]| {
+    let ratio = |seeds: &[u32]| {
         let bn = nn_stats(|s| generate(Variant::Pmj02Bn, s, N), seeds).1;
         let plain = nn_stats(|s| generate(Variant::Pmj02, s, N), seeds).1;
         let sobol = nn_stats(|s| sobol_points(s, N), seeds).1;
@@ -224,7 +222,7 @@ fn goal_3_min_distance_at_1024_points() {
         vs_plain >= 1.3 && vs_sobol >= 1.0,
         "seeds 0-3: {vs_plain} {vs_sobol}"
     );
-    let seeds: Vec<u64> = (0..32).collect();
+    let seeds: Vec<u32> = (0..32).collect();
     let (vs_plain, vs_sobol) = ratio(&seeds);
     assert!(
         vs_plain >= 1.1 && vs_sobol >= 1.0,

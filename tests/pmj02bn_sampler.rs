@@ -12,10 +12,10 @@ use trisample::generators::pmj02bn_sampler::{Pmj02BnSampler, permutation_element
 use trisample::generators::radical_inverse::VanDerCorput4;
 use trisample::generators::scramble::Randomization;
 
-fn tables(sets: usize, len: usize, seed: u64) -> Vec<[u32; 2]> {
+fn tables(sets: usize, len: usize, seed: u32) -> Vec<[u32; 2]> {
     let mut t = vec![[0u32; 2]; sets * len];
     let mut scratch = vec![0u32; pmj::scratch_words(len, Variant::Pmj02Bn)];
-    Pmj02BnSampler::fill_tables(seed, sets, &mut t, &mut scratch).unwrap();
+    Pmj02BnSampler::tables_into(&mut t, &mut scratch, sets, seed).unwrap();
     t
 }
 
@@ -89,7 +89,7 @@ fn at_powers_of_four_the_set_is_rotated_base_4_van_der_corput() {
             let rotation = Randomization::CranleyPatterson(delta >> (2 * k));
             let mut vdc = vec![0u32; spp as usize];
             VanDerCorput4::randomized(rotation)
-                .fill(0, &mut vdc)
+                .points_from(0, &mut vdc)
                 .unwrap();
             got.sort_unstable();
             vdc.sort_unstable();
@@ -153,13 +153,13 @@ fn misuse_is_an_error_not_a_panic() {
     let mut odd = vec![[0u32; 2]; 6];
     let mut scratch = vec![0u32; 64];
     assert_eq!(
-        Pmj02BnSampler::fill_tables(0, 2, &mut odd, &mut scratch),
+        Pmj02BnSampler::tables_into(&mut odd, &mut scratch, 2, 0),
         Err(PmjError::UnsupportedCount(3))
     );
-    assert!(Pmj02BnSampler::fill_tables(0, 0, &mut odd, &mut scratch).is_err());
+    assert!(Pmj02BnSampler::tables_into(&mut odd, &mut scratch, 0, 0).is_err());
     let mut big = vec![[0u32; 2]; 64];
     assert!(matches!(
-        Pmj02BnSampler::fill_tables(0, 1, &mut big, &mut [0u32; 1]),
-        Err(PmjError::ScratchTooSmall { .. })
+        Pmj02BnSampler::tables_into(&mut big, &mut [0u32; 1], 1, 0),
+        Err(PmjError::Length(_))
     ));
 }

@@ -9,7 +9,7 @@ mod invariants;
 
 use invariants::{
     area, barycentric, basu_owen, bits, generators, low_distortion, mesh, sample_format, sequences,
-    spherical, uniform, vertices,
+    spherical, square_root, vertices,
 };
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
@@ -257,26 +257,26 @@ proptest! {
 
     #[test]
     fn uniform_sample_rounds_as_documented_and_round_trips(u0 in word(), u1 in word()) {
-        uniform::sample(u0, u1);
+        square_root::sample(u0, u1);
     }
 
     #[test]
     fn uniform_invert_is_the_documented_formula(x in word(), y in word()) {
-        uniform::invert(x, y);
+        square_root::invert(x, y);
     }
 
     #[test]
     fn uniform_f32_forms_are_finite_and_in_range(a in word(), b in word(), c in word()) {
-        uniform::sample_f32(a, b);
-        uniform::invert_f32([a, b, c]);
+        square_root::sample_f32(a, b);
+        square_root::invert_f32([a, b, c]);
     }
 
     #[test]
     fn uniform_slices_are_the_scalar_maps(
         input in prop::collection::vec((word(), word()), 0..6), len in 0..7usize,
     ) {
-        uniform::slices(&input, len);
-        uniform::slices(&input, input.len());
+        square_root::slices(&input, len);
+        square_root::slices(&input, input.len());
     }
 
     #[test]
@@ -327,7 +327,7 @@ proptest! {
     }
 
     #[test]
-    fn generators_share_fill_and_collect_heapless(seed: u64, count: u8, out_len: u8) {
+    fn generators_share_fill_and_collect_heapless(seed: u32, count: u8, out_len: u8) {
         generators::generator_shape(seed, count, out_len);
     }
 
@@ -382,7 +382,7 @@ proptest! {
 
     #[test]
     fn stratified_samples_stay_in_their_strata(
-        seed in word64(), count in word(), nx in word(), ny in word(), take in any::<u8>(), out_len in any::<u8>(),
+        seed in word(), count in word(), nx in word(), ny in word(), take in any::<u8>(), out_len in any::<u8>(),
     ) {
         generators::stratified_1d(seed, count, take);
         generators::stratified_1d(seed, count % 300, take);
@@ -391,12 +391,12 @@ proptest! {
     }
 
     #[test]
-    fn random_streams_are_consecutive_pcg32_words(seed in word64(), len in any::<u8>()) {
+    fn random_streams_are_consecutive_pcg32_words(seed in word(), len in any::<u8>()) {
         generators::random_streams(seed, len);
     }
 
     #[test]
-    fn pmj02_errors_or_nets(bn in any::<bool>(), seed in word64(), len in any::<u16>(), scratch in word()) {
+    fn pmj02_errors_or_nets(bn in any::<bool>(), seed in word(), len in any::<u16>(), scratch in word()) {
         generators::pmj(bn, seed, len % 130, scratch);
     }
 

@@ -1,8 +1,9 @@
-//! The registry of public entry points (`tests/public_api.txt`, libm's function-list
-//! pattern) against the source and the places that must cover every entry point.
+//! The list of public items (`tests/public_api.txt`, generated from rustdoc JSON by
+//! `tools/public_api.py` and checked current by CI) against the source and the places
+//! that must cover every entry point.
 //!
-//! Fails when a `pub fn` in `src/` is missing from the registry, when the registry names
-//! a function that no longer exists, and when an entry is not called by the no-panic
+//! Fails when a `pub fn` in `src/` is missing from the list, when the list names a
+//! function that no longer exists, and when a function is not called by the no-panic
 //! binary (`platforms/no-panic/src/main.rs`) or not checked by a contract
 //! (`tests/invariants/`, which the property tests and fuzz targets drive) or a test in
 //! `tests/`. The coverage test is by name (a whole-word match), so it catches a new
@@ -18,15 +19,17 @@ fn read(path: &str) -> String {
     fs::read_to_string(Path::new(ROOT).join(path)).unwrap_or_default()
 }
 
-/// `(file, name)` for every line of the registry.
+/// `(file, name)` for every function and method of the list (`fn <path> <file>`).
 fn registry() -> BTreeSet<(String, String)> {
     read("tests/public_api.txt")
         .lines()
-        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
-        .map(|l| {
+        .filter_map(|l| {
             let mut it = l.split_whitespace();
-            let (f, n) = (it.next().unwrap(), it.next().expect("`<file> <name>`"));
-            (f.to_string(), n.to_string())
+            (it.next()? == "fn").then_some(())?;
+            let path = it.next().expect("`fn <path> <file>`");
+            let file = it.next().expect("`fn <path> <file>`");
+            let name = path.rsplit("::").next().unwrap_or(path);
+            Some((file.to_string(), name.to_string()))
         })
         .collect()
 }
@@ -83,7 +86,7 @@ fn every_public_function_is_in_the_registry_and_nothing_else_is() {
     let missing: Vec<_> = found.difference(&listed).collect();
     assert!(
         missing.is_empty(),
-        "add to tests/public_api.txt: {missing:?}"
+        "not in tests/public_api.txt (run python3 tools/public_api.py): {missing:?}"
     );
     // Entries not found literally must be macro-generated: their name appears in the file.
     for (f, n) in listed.difference(&found) {

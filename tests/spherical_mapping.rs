@@ -128,7 +128,7 @@ fn samples_are_unit_directions_inside_the_triangle() {
     let mut rng = Pcg32::from_seed(32);
     let mut worst = (0.0f64, [[0.0f32; 3]; 3]);
     for t in triangles() {
-        let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         let td = unit_vertices(&tri);
         for _ in 0..5_000 {
             let u = [rng.next_u32(), rng.next_u32()].map(|x| (x >> 8) as f32 / 16_777_216.0);
@@ -189,7 +189,7 @@ fn forward_map_agrees_with_an_f64_inverse_of_arvo() {
     // a triangle of solid angle Ω changes u by up to ~π·6e-8/Ω, hence the tolerance.
     let (mut e0, mut e1) = (0.0f64, 0.0f64);
     for t in triangles() {
-        let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         if tri.uses_planar_fallback() {
             continue;
         }
@@ -253,7 +253,7 @@ fn uniform_in_solid_angle_over_geodesic_cells() {
     tris.push(triangle(&mut rng, 0, 0.0));
     tris.push(triangle(&mut rng, 1, 1e-2));
     for t in tris {
-        let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         let td = unit_vertices(&tri);
         for k in 3..=5u32 {
             let cells = 1usize << (2 * k);
@@ -292,7 +292,7 @@ fn density_integrates_to_one() {
     tris.truncate(60); // generic, tiny, thin and near-hemisphere kinds down to 1e-3
     let mut worst = 0.0f64;
     for t in tris {
-        let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         // Renormalized in f64: the f32 unit vertices are off by ~6e-8, as much as the
         // cap of a tiny triangle is deep.
         let td = unit_vertices(&tri);
@@ -344,7 +344,7 @@ fn solid_angle_matches_f64_and_known_values() {
     let s = solid_angle([3e30, 0.0, 0.0], [0.0, 1e-30, 0.0], [0.0, 0.0, 7.0]).unwrap();
     assert_eq!(s, octant);
     for t in triangles() {
-        let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         let td = unit_vertices(&tri);
         let r = area64(td[0], td[1], td[2]);
         let got = f64::from(tri.solid_angle());
@@ -357,15 +357,15 @@ fn non_finite_zero_and_degenerate_inputs_have_defined_answers() {
     let x = [1.0, 0.0, 0.0];
     let y = [0.0, 1.0, 0.0];
     assert_eq!(
-        SphericalTriangle::new([f32::NAN, 0.0, 0.0], x, y),
+        SphericalTriangle::new([[f32::NAN, 0.0, 0.0], x, y]),
         Err(SphericalTriangleError::NonFinite)
     );
     assert_eq!(
-        SphericalTriangle::new(x, [f32::INFINITY, 0.0, 0.0], y),
+        SphericalTriangle::new([x, [f32::INFINITY, 0.0, 0.0], y]),
         Err(SphericalTriangleError::NonFinite)
     );
     assert_eq!(
-        SphericalTriangle::new(x, y, [0.0; 3]),
+        SphericalTriangle::new([x, y, [0.0; 3]]),
         Err(SphericalTriangleError::ZeroLength)
     );
     assert_eq!(solid_angle(x, y, [0.0; 3]), None);
@@ -380,7 +380,7 @@ fn non_finite_zero_and_degenerate_inputs_have_defined_answers() {
         [x, [-1.0, 0.0, 0.0], y],
         spread,
     ] {
-        let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         assert!(tri.solid_angle() < 1e-7);
         for u in [[0.0, 0.0], [0.3, 0.9], [0.999, 0.5], [f32::NAN, 2.0]] {
             let w = tri.sample(u);
@@ -389,7 +389,7 @@ fn non_finite_zero_and_degenerate_inputs_have_defined_answers() {
             assert!(tri.pdf(w).is_finite());
         }
     }
-    let tri = SphericalTriangle::new(x, y, [0.0, 0.0, 1.0]).unwrap();
+    let tri = SphericalTriangle::new([x, y, [0.0, 0.0, 1.0]]).unwrap();
     assert_eq!(tri.invert([0.0; 3]), [0.0, 0.0]);
     assert_eq!(tri.invert([f32::NAN; 3]), [0.0, 0.0]);
     assert_eq!(tri.pdf([0.0; 3]), tri.pdf([0.0; 3]));
@@ -404,7 +404,7 @@ proptest! {
         u in prop::array::uniform2(0.0f32..1.0),
         s: u32,
     ) {
-        if let Ok(tri) = SphericalTriangle::new(t[0], t[1], t[2]) {
+        if let Ok(tri) = SphericalTriangle::new([t[0], t[1], t[2]]) {
             let w = tri.sample(u);
             prop_assert!(w.iter().all(|c| c.is_finite()));
             let l = dot(d(w), d(w)).sqrt();
@@ -431,7 +431,7 @@ fn round_trip_within_tolerance() {
     // triangles of solid angle in [0.1, 6].
     let mut rng = Pcg32::from_seed(36);
     for t in triangles() {
-        let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         let td = unit_vertices(&tri);
         for _ in 0..2_000 {
             let u = [rng.next_u32(), rng.next_u32()].map(|x| (x >> 8) as f32 / 16_777_216.0);
@@ -468,7 +468,7 @@ fn van_der_corput(i: u32) -> u32 {
 #[test]
 fn basu_owen_sampler_puts_one_point_per_equal_area_cell() {
     for t in triangles().into_iter().step_by(7) {
-        let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         // Cells narrower than ~30 f32 units cannot be told apart after rounding.
         let kmax = (1..=5u32)
             .take_while(|&k| f64::from(tri.solid_angle()).sqrt() / f64::from(1u32 << k) > 2e-6)
@@ -496,7 +496,7 @@ fn arvo_samples_are_uniform_over_the_spherical_basu_owen_cells() {
         [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
         triangle(&mut rng, 0, 0.0),
     ] {
-        let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         for k in 3..=6u32 {
             let cells = 1usize << (2 * k);
             let mut counts = vec![0u64; cells];
@@ -530,7 +530,7 @@ fn report_round_trip_errors() {
         .collect();
     let mut worst_out = (0.0f64, String::new());
     for t in triangles() {
-        let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         let td = unit_vertices(&tri);
         let om = tri.solid_angle();
         let class = if tri.uses_planar_fallback() {
@@ -580,7 +580,7 @@ fn report_round_trip_errors() {
     // Basu–Owen sampler: how many leading base-4 digits survive the round trip.
     let mut digits = Vec::new();
     for t in triangles() {
-        let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         if !(0.1..6.0).contains(&tri.solid_angle()) {
             continue;
         }
@@ -599,7 +599,7 @@ fn report_round_trip_errors() {
 
 #[test]
 fn slices_are_the_scalar_map() {
-    let tri = SphericalTriangle::new([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.3, 0.2, 1.0]).unwrap();
+    let tri = SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.3, 0.2, 1.0]]).unwrap();
     let us: Vec<u32> = (0..100u32).map(|i| i.wrapping_mul(0x9e37_79b9)).collect();
     let mut out = vec![[0.0f32; 3]; us.len()];
     tri.sample_basu_owen_slice(&us, &mut out).unwrap();
@@ -616,9 +616,9 @@ fn slices_are_the_scalar_map() {
     assert!(pairs.iter().zip(&out).all(|(&u, &w)| tri.sample(u) == w));
     assert_eq!(
         tri.sample_slice(&pairs[1..], &mut out),
-        Err(trisample::LengthMismatch {
-            input: 99,
-            output: 100
+        Err(trisample::LengthError {
+            needed: 99,
+            given: 100
         })
     );
 }
@@ -652,7 +652,7 @@ const FUZZ_FINDINGS: [[[f32; 3]; 3]; 3] = [
 #[test]
 fn fuzz_findings_are_inside_the_stated_bound_on_a_fine_grid() {
     for v in FUZZ_FINDINGS {
-        let t = SphericalTriangle::new(v[0], v[1], v[2]).unwrap();
+        let t = SphericalTriangle::new([v[0], v[1], v[2]]).unwrap();
         let worst = grid_scan(&t, 400);
         println!(
             "{v:?}: 2π - Ω = {:.2e}, bound {:.2e} rad, worst/bound {worst:.3}",
@@ -674,14 +674,14 @@ fn ill_conditioned_triangles_are_inside_the_stated_bound() {
         let eps = 10f64.powf(-(k as f64) / 2.0);
         for _ in 0..3 {
             let t = triangle(&mut rng, 3, eps);
-            let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+            let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
             hemisphere_fallbacks += usize::from(tri.uses_hemisphere_fallback());
             worst = worst.max(grid_scan(&tri, 96));
             // A side near π: b within eps of -a.
             let a = random_unit(&mut rng);
             let c = random_unit(&mut rng);
             let b = norm([0, 1, 2].map(|i| -a[i] + eps * c[i] + 0.3 * eps * cross(a, c)[i]));
-            let tri = SphericalTriangle::new(f(a), f(b), f(c)).unwrap();
+            let tri = SphericalTriangle::new([f(a), f(b), f(c)]).unwrap();
             worst = worst.max(grid_scan(&tri, 96));
         }
     }
@@ -700,7 +700,7 @@ fn ill_conditioned_triangles_are_inside_the_stated_bound() {
         for _ in 0..4 {
             let c = f(random_unit(&mut rng));
             for c in [c, [c[0], c[1], t * t]] {
-                let tri = SphericalTriangle::new([1.0, 0.0, 0.0], [-1.0, t, 0.5 * t], c).unwrap();
+                let tri = SphericalTriangle::new([[1.0, 0.0, 0.0], [-1.0, t, 0.5 * t], c]).unwrap();
                 degenerate += usize::from(tri.is_degenerate());
                 worst = worst.max(grid_scan(&tri, 48));
             }
@@ -730,7 +730,7 @@ fn inverse_near_a_hemisphere_matches_an_f64_inverse() {
         let (mut worst, mut deficit) = (0.0f64, 0.0);
         for _ in 0..4 {
             let t = triangle(&mut rng, 3, eps);
-            let tri = SphericalTriangle::new(t[0], t[1], t[2]).unwrap();
+            let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
             if tri.uses_hemisphere_fallback() || tri.is_degenerate() {
                 continue;
             }

@@ -6,7 +6,7 @@ mod mapping_common;
 use mapping_common::sample_pairs;
 use proptest::prelude::*;
 use trisample::generators::random::Pcg32;
-use trisample::{Barycentric, LengthMismatch, basu_owen, low_distortion, vertices};
+use trisample::{Barycentric, LengthError, basu_owen, low_distortion, vertices};
 
 /// The documented rounding written plainly: the exact coordinate `x = num / 2^32`,
 /// `q = ⌊x⌋`, then up when the fraction is at least a half.
@@ -142,9 +142,9 @@ fn slices_are_the_scalar_map() {
     );
     assert_eq!(
         vertices::point_slice(&pts, &tri, &mut out[2..]),
-        Err(LengthMismatch {
-            input: pts.len(),
-            output: pts.len() - 2
+        Err(LengthError {
+            needed: pts.len(),
+            given: pts.len() - 2
         })
     );
 }

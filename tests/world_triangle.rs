@@ -3,9 +3,7 @@
 //! triangle with the mapping's weights, round trips through the inverse, and the
 //! documented answers for degenerate and non-finite input.
 
-use trisample::triangle::mapping::{
-    self, BasuOwen, BasuOwen64, LowDistortion, Mapping, SquareRoot,
-};
+use trisample::triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, Mapping, SquareRoot};
 use trisample::{Barycentric, Error, FixedTriangle, Triangle, TriangleError, basu_owen, vertices};
 
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
@@ -203,18 +201,18 @@ fn the_slice_adapter_is_the_scalar_map_or_a_length_mismatch() {
         .map(|i| [i.wrapping_mul(0x9e37_79b9), i << 26])
         .collect();
     let mut out = vec![basu_owen::sample(0); 64];
-    mapping::sample_slice::<LowDistortion>(&u, &mut out).unwrap();
+    <LowDistortion as trisample::Mapping>::sample_slice(&u, &mut out).unwrap();
     for (x, p) in u.iter().zip(&out) {
         assert_eq!(*p, trisample::low_distortion::sample(*x));
     }
     let mut back = vec![[0u32; 2]; 64];
-    mapping::invert_slice::<LowDistortion>(&out, &mut back).unwrap();
+    <LowDistortion as trisample::Mapping>::invert_slice(&out, &mut back).unwrap();
     for (p, x) in out.iter().zip(&back) {
         assert_eq!(*x, trisample::low_distortion::invert(*p));
     }
     let mut short = vec![basu_owen::sample(0); 3];
-    let e = mapping::sample_slice::<SquareRoot>(&u, &mut short).unwrap_err();
-    assert_eq!((e.input, e.output), (64, 3));
+    let e = <SquareRoot as trisample::Mapping>::sample_slice(&u, &mut short).unwrap_err();
+    assert_eq!((e.needed, e.given), (64, 3));
     assert!(
         short.iter().all(|p| *p == basu_owen::sample(0)),
         "left untouched"
@@ -233,14 +231,56 @@ fn barycentric_float_conversions() {
         assert_eq!(b.to_f32(), f.map(|x| x as f32));
         // from_f64 of an exact value is the value.
         assert_eq!(Barycentric::from_f64(f[0], f[1]), b);
-        // The old basu_owen::barycentric_from_f32 is the same function.
+        // The old trisample::Barycentric::from_f32 is the same function.
         let (x, y) = (f32::from_bits(rng.next()), f32::from_bits(rng.next()));
         assert_eq!(
             Barycentric::from_f32(x, y),
-            basu_owen::barycentric_from_f32(x, y)
+            trisample::Barycentric::from_f32(x, y)
         );
     }
     let b64 = basu_owen::sample_64(0x0123_4567_89ab_cdef);
     let [r0, ..] = b64.to_bits();
     assert_eq!(b64.to_f64()[0], r0 as f64 / 18_446_744_073_709_551_616.0);
+}
+
+/// `FixedTriangle` has what `Triangle` has (issue 21): every mapping's `sample`
+/// (the 64-bit one through `Point::combine_fixed`, against an exact `i128` reference),
+/// `barycentric` back to the point's cell, `is_degenerate` and an `f32` pdf.
+#[test]
+fn fixed_triangles_sample_every_mapping_and_find_barycentrics() {
+    use trisample::Barycentric64;
+    use trisample::triangle::mapping::Point;
+    let v = [
+        [1 << 20, 0, -(1 << 19)],
+        [0, 3 << 20, 7],
+        [-(1 << 21), -5, 1 << 22],
+    ];
+    let t = FixedTriangle::new(v);
+    assert!(!t.is_degenerate());
+    assert_eq!(t.pdf(), (1.0 / t.area()) as f32);
+    for u in [0u64, 1 << 63, u64::MAX, 0x0123_4567_89ab_cdef] {
+        let b = basu_owen::sample_64(u);
+        // The exact convex combination, rounded to nearest with ties up, by hand.
+        let w = b.to_bits().map(i128::from);
+        let expected: [i32; 3] = core::array::from_fn(|i| {
+            let sum: i128 = (0..3).map(|k| w[k] * i128::from(v[k][i])).sum();
+            ((sum + (1 << 63)) >> 64) as i32
+        });
+        assert_eq!(t.sample::<BasuOwen64>(u), expected);
+        assert_eq!(b.combine_fixed(&v), expected);
+        // Back to the 32-bit cell of the point (the point is rounded to integers, far
+        // finer than the level-16 cells of a 2^20-unit triangle).
+        let u32_sample = (u >> 32) as u32;
+        let p = t.sample::<BasuOwen>(u32_sample);
+        assert_eq!(t.invert::<BasuOwen>(p), u32_sample);
+        let bary: Barycentric = t.barycentric(p);
+        assert_eq!(basu_owen::invert(bary), u32_sample);
+        let _: Barycentric64 = t.barycentric(p);
+    }
+    assert_eq!(
+        t.sample::<SquareRoot>([1 << 31, 1 << 30]),
+        t.point(SquareRoot::sample([1 << 31, 1 << 30]))
+    );
+    let flat = FixedTriangle::new([[0, 0, 0], [5, 5, 5], [10, 10, 10]]);
+    assert!(flat.is_degenerate() && flat.pdf() == 0.0);
 }

@@ -90,7 +90,8 @@ impl Field {
 /// The rank of every pixel (a permutation of `0..N`), row-major.
 pub fn generate() -> Vec<u16> {
     // Initial binary pattern: 10% of the pixels, placed at random.
-    let mut rng = Pcg32::from_seed(SEED);
+    // `Pcg32::from_seed`'s stream with the full 64-bit seed the tile was made with.
+    let mut rng = Pcg32::new(SEED, 0xda3e_39cb_94b9_5bdb);
     let mut initial = vec![false; N];
     let mut placed = 0;
     while placed < N / 10 {

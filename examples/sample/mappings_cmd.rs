@@ -6,7 +6,7 @@ use crate::io::{
     parse_finite_f32, parse_u32,
 };
 use trisample::spherical::SphericalTriangle;
-use trisample::{Barycentric, low_distortion, sample_from_f32, sample_to_f32, uniform};
+use trisample::{Barycentric, low_distortion, sample_from_f32, sample_to_f32, square_root};
 
 /// A planar triangle mapping: `[u32; 2]` ↔ [`Barycentric`].
 pub struct Planar {
@@ -15,8 +15,8 @@ pub struct Planar {
 }
 
 pub const UNIFORM: Planar = Planar {
-    sample: uniform::sample,
-    invert: uniform::invert,
+    sample: square_root::sample,
+    invert: square_root::invert,
 };
 
 pub const LOW_DISTORTION: Planar = Planar {
@@ -57,7 +57,7 @@ pub fn parse_triangle(arg: &str) -> Result<SphericalTriangle, String> {
         .map(|s| parse_finite_f32(s))
         .collect::<Result<_, _>>()
         .map_err(|e| format!("--tri: {e}"))?;
-    SphericalTriangle::new([v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]])
+    SphericalTriangle::new([[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]])
         .map_err(|e| format!("--tri: {e}"))
 }
 

@@ -54,7 +54,7 @@ struct Options {
     obj: String,
     count: u64,
     sets: u32,
-    seed: u64,
+    seed: u32,
     kind: Kind,
     throughput: bool,
 }
@@ -429,7 +429,7 @@ struct Samples {
 
 impl Samples {
     fn new(o: &Options, set: u32) -> Self {
-        let mut rng = Pcg32::new(o.seed, u64::from(set));
+        let mut rng = Pcg32::new(u64::from(o.seed), u64::from(set));
         let parameter = rng.next_u32();
         Samples {
             rng,
@@ -469,7 +469,7 @@ fn exact_points<'m>(
 
 /// The shift of the strata of `--exact` set `set`.
 fn exact_shift(o: &Options, set: u32) -> u64 {
-    let mut rng = Pcg32::new(o.seed, u64::from(set));
+    let mut rng = Pcg32::new(u64::from(o.seed), u64::from(set));
     (u64::from(rng.next_u32()) << 32) | u64::from(rng.next_u32())
 }
 

@@ -66,7 +66,7 @@ struct Options {
     generator: String,
     count: u32,
     sets: u32,
-    seed: u64,
+    seed: u32,
     kind: Option<Kind>,
     pixel: Option<(u32, u32)>,
     explicit: Vec<&'static str>,
@@ -176,7 +176,8 @@ fn parse(args: &[&str]) -> Result<Options, Error> {
 impl Options {
     /// The randomization of set `k`: its own parameter, from the seed and `k`.
     fn randomization(&self, k: u32) -> Randomization {
-        let seed32 = hash32_pair(self.seed as u32, (self.seed >> 32) as u32);
+        // As before 0.2 for every seed (then a u64 below 2^32 here).
+        let seed32 = hash32_pair(self.seed, 0);
         let p = hash32_pair(seed32, k);
         match (self.kind, self.pixel) {
             (None, _) => Randomization::None,
@@ -204,9 +205,14 @@ impl Options {
         }
     }
 
-    /// A 64-bit seed for the randomized constructions of set `k`.
-    fn set_seed(&self, k: u32) -> u64 {
-        self.seed ^ (u64::from(hash32_pair(k, 0x5eed)) << 32 | u64::from(k))
+    /// The seed of set `k`'s randomized construction: `--seed` itself for set 0 (so
+    /// `--seed S` gives the library's points for seed `S`), hashed with `k` after it.
+    fn set_seed(&self, k: u32) -> u32 {
+        if k == 0 {
+            self.seed
+        } else {
+            hash32_pair(self.seed, k)
+        }
     }
 }
 
@@ -267,13 +273,14 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
         }
         "stratified" => {
             for k in 0..o.sets {
-                let mut points = Stratified1d::new(Pcg32::new(o.seed, u64::from(k)), n);
+                let mut points = Stratified1d::new(n, Pcg32::new(u64::from(o.seed), u64::from(k)));
                 one_d(&mut out, k, &mut points)?;
             }
         }
         "random" => {
             for k in 0..o.sets {
-                let mut points = Random1d(Pcg32::new(o.seed, u64::from(k))).take(n as usize);
+                let mut points =
+                    Random1d(Pcg32::new(u64::from(o.seed), u64::from(k))).take(n as usize);
                 one_d(&mut out, k, &mut points)?;
             }
         }
@@ -291,13 +298,15 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
                 )));
             }
             for k in 0..o.sets {
-                let mut points = Stratified2d::new(Pcg32::new(o.seed, u64::from(k)), side, side);
+                let mut points =
+                    Stratified2d::new(side, side, Pcg32::new(u64::from(o.seed), u64::from(k)));
                 two_d(&mut out, k, &mut points)?;
             }
         }
         "random2d" => {
             for k in 0..o.sets {
-                let mut points = Random2d(Pcg32::new(o.seed, u64::from(k))).take(n as usize);
+                let mut points =
+                    Random2d(Pcg32::new(u64::from(o.seed), u64::from(k))).take(n as usize);
                 two_d(&mut out, k, &mut points)?;
             }
         }
@@ -319,7 +328,7 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
             let mut points = vec![[0u32; 2]; count];
             let mut scratch = vec![0u32; words];
             for k in 0..o.sets {
-                pmj::fill(variant, o.set_seed(k), &mut points, &mut scratch)
+                pmj::points_into(&mut points, &mut scratch, variant, o.set_seed(k))
                     .map_err(|e| Error::Run(Failure::Input(e.to_string())))?;
                 two_d(&mut out, k, &mut points.iter().copied())?;
             }

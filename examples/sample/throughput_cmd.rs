@@ -14,7 +14,7 @@ use std::io::Write;
 use std::time::Instant;
 use trisample::generators::random::Pcg32;
 use trisample::spherical::SphericalTriangle;
-use trisample::{basu_owen, low_distortion, sample_to_f32, uniform};
+use trisample::{basu_owen, low_distortion, sample_to_f32, square_root};
 
 /// The mappings this command can time (their slice forms).
 /// `arvo` and `spherical-basu-owen` sample the octant `x, y, z ≥ 0` (`SphericalTriangle`
@@ -110,13 +110,13 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
             .unwrap_or_default()
     };
     // The slice calls cannot fail (equal lengths by construction); checked all the same.
-    let mut status: Result<(), trisample::LengthMismatch> = Ok(());
+    let mut status: Result<(), trisample::LengthError> = Ok(());
     let best = match *mapping {
         "basu-owen" => {
             let mut out = vec![basu_owen::sample(0); chunk];
             time(&mut || {
                 chunks(count, chunk, |n| {
-                    status = status.and(basu_owen::sample_slice(
+                    status = status.and(<trisample::BasuOwen as trisample::Mapping>::sample_slice(
                         black_box(&samples[..n]),
                         black_box(&mut out[..n]),
                     ));
@@ -139,9 +139,9 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
             let pairs: Vec<[u32; 2]> = samples.chunks_exact(2).map(|p| [p[0], p[1]]).collect();
             let mut out = vec![basu_owen::sample(0); pairs.len()];
             let slice_fn = if *mapping == "uniform" {
-                uniform::sample_slice
+                <trisample::SquareRoot as trisample::Mapping>::sample_slice
             } else {
-                low_distortion::sample_slice
+                <trisample::LowDistortion as trisample::Mapping>::sample_slice
             };
             time(&mut || {
                 chunks(count, chunk, |n| {
@@ -173,7 +173,7 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
             if *mapping == "uniform-f32" {
                 time(&mut || {
                     chunks(count, chunk, |n| {
-                        f32_loop(&pairs[..n], &mut out[..n], uniform::sample_f32)
+                        f32_loop(&pairs[..n], &mut out[..n], square_root::sample_f32)
                     })
                 })
             } else if *mapping == "plain-std-sqrt-f32" {
@@ -191,8 +191,9 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
             }
         }
         "arvo" | "spherical-basu-owen" => {
-            let octant = SphericalTriangle::new([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0])
-                .map_err(|e| usage_error(format!("throughput: {e}")))?;
+            let octant =
+                SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+                    .map_err(|e| usage_error(format!("throughput: {e}")))?;
             let mut out = vec![[0.0f32; 3]; chunk];
             if *mapping == "arvo" {
                 let pairs: Vec<[f32; 2]> = samples

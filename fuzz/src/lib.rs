@@ -14,7 +14,7 @@ pub mod invariants;
 
 use invariants::{
     area, barycentric, basu_owen, bits, generators, low_distortion, mesh, sample_format, sequences,
-    spherical, uniform, vertices,
+    spherical, square_root, vertices,
 };
 
 /// Integer entry points: samples, points (from any two words) and raw triples.
@@ -52,8 +52,8 @@ impl FixedPoint {
             Self::BasuOwenSample64(u) => basu_owen::sample_64(u),
             Self::BasuOwenInvert(x, y) => basu_owen::invert(x, y),
             Self::BasuOwenInvert64(x, y) => basu_owen::invert_64(x, y),
-            Self::UniformSample(a, b) => uniform::sample(a, b),
-            Self::UniformInvert(x, y) => uniform::invert(x, y),
+            Self::UniformSample(a, b) => square_root::sample(a, b),
+            Self::UniformInvert(x, y) => square_root::invert(x, y),
             Self::LowDistortionSample(a, b) => low_distortion::sample(a, b),
             Self::LowDistortionInvert(x, y) => low_distortion::invert(x, y),
             Self::BitPermutations(x) => bits::permutations(x),
@@ -90,8 +90,8 @@ impl Float {
                 basu_owen::barycentric_from_f32(a, b);
             }
             Self::BasuOwenInvertF32(a, b) => basu_owen::invert_f32(a, b),
-            Self::UniformSampleF32(a, b) => uniform::sample_f32(a, b),
-            Self::UniformInvertF32(b) => uniform::invert_f32(b),
+            Self::UniformSampleF32(a, b) => square_root::sample_f32(a, b),
+            Self::UniformInvertF32(b) => square_root::invert_f32(b),
             Self::LowDistortionSampleF32(a, b) => low_distortion::sample_f32(a, b),
             Self::LowDistortionInvertF32(b) => low_distortion::invert_f32(b),
         }
@@ -148,7 +148,7 @@ impl Slices {
             }
             Self::BasuOwenInvert(input, len) => basu_owen::invert_slice(input, (*len).into()),
             Self::BasuOwen64(input, len) => basu_owen::slices_64(input, (*len).into()),
-            Self::Uniform(input, len) => uniform::slices(input, (*len).into()),
+            Self::Uniform(input, len) => square_root::slices(input, (*len).into()),
             Self::LowDistortion(input, len) => low_distortion::slices(input, (*len).into()),
             Self::Vertices(input, len, t, f) => vertices::slices(input, (*len).into(), *t, *f),
         }
@@ -202,15 +202,15 @@ pub enum Generators {
         indices: Vec<u32>,
         out_len: u8,
     },
-    Stratified1d(u64, u32, u8),
-    Stratified2d(u64, u32, u32, u8, u8),
-    RandomStreams(u64, u8),
+    Stratified1d(u32, u32, u8),
+    Stratified2d(u32, u32, u32, u8, u8),
+    RandomStreams(u32, u8),
     ToroidalD2([u32; 2], [u32; 2]),
     CollectHeapless(Vec<u32>),
     BlueNoise(u32, u32, u32, u32, u8),
     RotatedLattice(u32),
     /// `Generator::fill` / `collect_heapless` (the shape every generator shares).
-    Shape(u64, u8, u8),
+    Shape(u32, u8, u8),
 }
 
 impl Generators {
@@ -263,7 +263,7 @@ impl Generators {
 #[derive(Arbitrary, Debug)]
 pub struct Pmj {
     pub blue_noise: bool,
-    pub seed: u64,
+    pub seed: u32,
     pub len: u16,
     pub scratch_len: u32,
 }

@@ -85,7 +85,9 @@ fn main() {
         .iter()
         .find(|(c, _)| c.name == "basu_owen_sample_slice")
         .map(|&(_, n)| n);
-    println!("| case | what | instructions per item | / basu_owen::sample_slice |");
+    println!(
+        "| case | what | instructions per item | / <trisample::BasuOwen as trisample::Mapping>::sample_slice |"
+    );
     println!("|---|---|---:|---:|");
     for (case, n) in &rows {
         let ratio = reference.map_or("-".into(), |r| format!("{:.2}", n / r));

@@ -1,6 +1,6 @@
 //! Time harness: every case of `common::CASES` under criterion, then one ratio table from
 //! this run (nanoseconds per item, and each case's time relative to
-//! `basu_owen::sample_slice`), the bars of issue 8, and the quality of the generated
+//! `<trisample::BasuOwen as trisample::Mapping>::sample_slice`), the bars of issue 8, and the quality of the generated
 //! point sets ((0,2) property, nearest-neighbour distances).
 //!
 //! Ratios use each case's fastest criterion sample: on a shared 2-core machine the other
@@ -93,7 +93,7 @@ fn print_table(since: SystemTime) {
     };
     let reference = find("basu_owen_sample_slice");
     println!(
-        "\n| case | what | ns per item, best | ns per item, median | best / basu_owen::sample_slice |"
+        "\n| case | what | ns per item, best | ns per item, median | best / <trisample::BasuOwen as trisample::Mapping>::sample_slice |"
     );
     println!("|---|---|---:|---:|---:|");
     for (case, best, median) in &per_item {

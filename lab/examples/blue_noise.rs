@@ -32,22 +32,22 @@ const SPECTRUM_SEEDS: u64 = 16;
 /// Spectrum up to this radius (exclusive), in integer frequencies.
 const K: i32 = 64;
 
-fn pmj_points(variant: Variant, seed: u64) -> Vec<[u32; 2]> {
+fn pmj_points(variant: Variant, seed: u32) -> Vec<[u32; 2]> {
     let mut out = vec![[0u32; 2]; count()];
     let mut scratch = vec![0u32; pmj::scratch_words(count(), variant)];
-    pmj::fill(variant, seed, &mut out, &mut scratch).expect("generation succeeds");
+    pmj::points_into(&mut out, &mut scratch, variant, seed).expect("generation succeeds");
     out
 }
 
-fn sobol_points(seed: u64) -> Vec<[u32; 2]> {
+fn sobol_points(seed: u32) -> Vec<[u32; 2]> {
     let mut out = vec![[0u32; 2]; count()];
-    Sobol02::owen(seed as u32)
-        .fill(0, &mut out)
+    Sobol02::owen(seed)
+        .points_from(0, &mut out)
         .expect("in range");
     out
 }
 
-fn random_points(seed: u64) -> Vec<[u32; 2]> {
+fn random_points(seed: u32) -> Vec<[u32; 2]> {
     let mut rng = Pcg32::from_seed(seed);
     (0..count())
         .map(|_| [rng.next_u32(), rng.next_u32()])
@@ -118,7 +118,7 @@ fn radial_spectrum(p: &[(f64, f64)]) -> Vec<f64> {
 
 struct Family {
     name: &'static str,
-    points: fn(u64) -> Vec<[u32; 2]>,
+    points: fn(u32) -> Vec<[u32; 2]>,
 }
 
 fn main() {
@@ -169,7 +169,7 @@ fn main() {
         let mut mean = 0.0;
         let mut spec = vec![0.0; K as usize];
         for seed in 0..seeds {
-            let p = unit(&(f.points)(seed));
+            let p = unit(&(f.points)(seed as u32));
             let d = nn_distances(&p);
             mins.push(d.iter().copied().fold(f64::INFINITY, f64::min) * scale);
             mean += d.iter().sum::<f64>() / d.len() as f64 * scale;

@@ -16,7 +16,7 @@ use trisample::generators::pmj::{self, Variant};
 fn run(variant: Variant, count: usize) -> Vec<[u32; 2]> {
     let mut out = vec![[0u32; 2]; count];
     let mut scratch = vec![0u32; pmj::scratch_words(count, variant)];
-    pmj::fill(variant, 1, &mut out, &mut scratch).expect("generation succeeds");
+    pmj::points_into(&mut out, &mut scratch, variant, 1).expect("generation succeeds");
     out
 }
 

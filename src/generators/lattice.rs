@@ -174,17 +174,18 @@ impl RotatedLattice {
         Ok(lattice)
     }
 
-    /// Fills `out` with the `out.len()` points (see [`RotatedLattice::new`] for the
-    /// errors, which are reported before anything is written). The construction yields
-    /// exactly `count` points (tested); should it ever run short, the rest of `out` is
-    /// left as it was and [`GeneratorError::IndexOverflow`] is returned.
-    pub fn fill(out: &mut [Barycentric]) -> Result<(), GeneratorError> {
+    /// Writes the whole set of `out.len()` points into `out` (see
+    /// [`RotatedLattice::new`] for the errors, which are reported before anything is
+    /// written). The construction yields exactly `count` points (tested); should it ever
+    /// run short, the rest of `out` is left as it was and [`GeneratorError::Ended`] is
+    /// returned.
+    pub fn points_into(out: &mut [Barycentric]) -> Result<(), GeneratorError> {
         let count = u32::try_from(out.len()).map_err(|_| GeneratorError::IndexOverflow)?;
         let mut points = Self::new(count)?;
-        for o in out.iter_mut() {
+        for (produced, o) in out.iter_mut().enumerate() {
             match points.next() {
                 Some(p) => *o = p,
-                None => return Err(GeneratorError::IndexOverflow),
+                None => return Err(GeneratorError::Ended { produced }),
             }
         }
         Ok(())
@@ -419,14 +420,18 @@ mod tests {
     #[test]
     fn fill_matches_the_iterator() {
         let mut out = [Barycentric::from_bits(1, 1, u32::MAX - 1).unwrap(); 77];
-        RotatedLattice::fill(&mut out).unwrap();
+        RotatedLattice::points_into(&mut out).unwrap();
         let it: Vec<Barycentric> = RotatedLattice::new(77).unwrap().collect();
         assert_eq!(out[..], it[..]);
-        let v = crate::generators::collect_heapless::<_, 77>(RotatedLattice::new(77).unwrap());
+        use crate::generators::Generator;
+        let v = RotatedLattice::new(77).unwrap().collect_heapless::<77>();
         assert_eq!(v.unwrap()[..], it[..]);
         assert_eq!(
-            crate::generators::collect_heapless::<_, 76>(RotatedLattice::new(77).unwrap()),
-            Err(GeneratorError::CapacityExceeded)
+            RotatedLattice::new(77).unwrap().collect_heapless::<76>(),
+            Err(GeneratorError::Length(crate::LengthError {
+                needed: 77,
+                given: 76
+            }))
         );
     }
 }

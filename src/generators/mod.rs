@@ -7,18 +7,21 @@
 //! - **Indexed sequences** ([`Sequence`]: [`radical_inverse::VanDerCorput2`],
 //!   [`radical_inverse::VanDerCorput4`], [`sobol::Sobol02`]): point `i` is a pure
 //!   function of the 32-bit index `i`, so they have [`Sequence::iter_from`],
-//!   [`Sequence::fill`], [`Sequence::points_at`] and [`Sequence::first`].
+//!   [`Sequence::points_from`] (a range) and [`Sequence::points_at`] (given indices).
 //! - **Point sets of a given size** ([`stratified::Stratified1d`],
-//!   [`stratified::Stratified2d`], [`lattice::RotatedLattice`]): the count is part of
-//!   the construction; each fills a caller's slice and is also an iterator.
+//!   [`stratified::Stratified2d`], [`lattice::RotatedLattice`], [`pmj`]): the count is
+//!   part of the construction; each is an iterator, and `points_into(out, …)` writes
+//!   the whole set sized by the caller's slice.
 //! - **Streams** ([`stratified::Random1d`], [`stratified::Random2d`]): independent
 //!   random samples from [`random::Pcg32`].
 //!
 //! **One shape for all of them:** construct, then use it as an `Iterator`, and through
 //! the [`Generator`] trait (implemented for every iterator) `fill(&mut out)?` writes the
 //! next points into a caller's buffer and `collect_heapless::<N>()?` gathers them into a
-//! `heapless::Vec` whose capacity is in its type. Errors are [`GeneratorError`], which
-//! converts into the crate's [`Error`](crate::Error).
+//! `heapless::Vec` whose capacity is in its type. `fill` means only that; the other
+//! ways to write points are named for what they do (`points_from`, `points_at`,
+//! `points_into`). Seeds are `u32` and come last. Errors are [`GeneratorError`] (and
+//! [`pmj::PmjError`]), which convert into the crate's [`Error`](crate::Error).
 //!
 //! ```
 //! use trisample::generators::Generator;
@@ -30,10 +33,10 @@
 //! let mut buffer = [0u32; 16];
 //! VanDerCorput4::new().iter_from(0).fill(&mut buffer)?;
 //! Random1d(Pcg32::from_seed(7)).fill(&mut buffer)?;
-//! let strata = Stratified2d::new(Pcg32::from_seed(7), 4, 4).collect_heapless::<16>()?;
+//! let strata = Stratified2d::new(4, 4, Pcg32::from_seed(7)).collect_heapless::<16>()?;
 //! assert_eq!(strata.len(), 16);
 //! // Too small a capacity is an error, not a panic.
-//! assert!(Stratified2d::new(Pcg32::from_seed(7), 4, 4).collect_heapless::<15>().is_err());
+//! assert!(Stratified2d::new(4, 4, Pcg32::from_seed(7)).collect_heapless::<15>().is_err());
 //! # Ok::<(), trisample::Error>(())
 //! ```
 //! Randomizations (Cranley–Patterson, XOR, Owen in base 2 and base 4) are in
@@ -50,20 +53,28 @@ pub mod scramble;
 pub mod sobol;
 pub mod stratified;
 
-use crate::LengthMismatch;
+use crate::LengthError;
 
 /// Why a generator could not produce what was asked.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum GeneratorError {
     /// The request needs indices past `u32::MAX` (a 32-bit sequence has `2^32`
     /// points), or more points than the generator supports (`2^32` for the
     /// stratified sets, [`lattice::MAX_COUNT`] for the lattice).
     IndexOverflow,
-    /// The container cannot hold all the points.
-    CapacityExceeded,
-    /// A slice's length does not match the requested count (e.g. `nx · ny` strata).
-    LengthMismatch(LengthMismatch),
+    /// A buffer's length does not match the requested count (e.g. `nx · ny` strata,
+    /// `indices` and `out` of [`Sequence::points_at`]), or a container's capacity is
+    /// below the number of points.
+    Length(LengthError),
+    /// The generator ended before the buffer was full: [`Generator::fill`] on a finite
+    /// set or a sequence near its last index. The first `produced` elements hold the
+    /// points it did yield.
+    Ended {
+        /// How many points were written.
+        produced: usize,
+    },
 }
 
 impl core::fmt::Display for GeneratorError {
@@ -72,8 +83,13 @@ impl core::fmt::Display for GeneratorError {
             Self::IndexOverflow => {
                 f.write_str("more points or indices than the generator supports")
             }
-            Self::CapacityExceeded => f.write_str("the container cannot hold all the points"),
-            Self::LengthMismatch(m) => write!(f, "{m}"),
+            Self::Length(e) => write!(f, "{e}"),
+            Self::Ended { produced } => {
+                write!(
+                    f,
+                    "the generator ended after {produced} points, before the buffer was full"
+                )
+            }
         }
     }
 }
@@ -100,10 +116,13 @@ pub trait Sequence: Copy {
         }
     }
 
-    /// Writes the points `start .. start + out.len()` into `out`, or returns
-    /// [`GeneratorError::IndexOverflow`] (writing nothing) if that range runs past
+    /// Writes the points `start .. start + out.len()` into `out` (the range form of
+    /// [`points_at`](Self::points_at); [`Generator::fill`] is the iterator form).
+    ///
+    /// # Errors
+    /// [`GeneratorError::IndexOverflow`] (writing nothing) if the range runs past
     /// `u32::MAX`.
-    fn fill(&self, start: u32, out: &mut [Self::Point]) -> Result<(), GeneratorError> {
+    fn points_from(&self, start: u32, out: &mut [Self::Point]) -> Result<(), GeneratorError> {
         let len = u64::try_from(out.len()).map_err(|_| GeneratorError::IndexOverflow)?;
         if u64::from(start) + len > 1 << 32 {
             return Err(GeneratorError::IndexOverflow);
@@ -114,22 +133,9 @@ pub trait Sequence: Copy {
         Ok(())
     }
 
-    /// `out[k] = self.point(indices[k])`, or [`LengthMismatch`] (writing nothing).
-    fn points_at(&self, indices: &[u32], out: &mut [Self::Point]) -> Result<(), LengthMismatch> {
+    /// `out[k] = self.point(indices[k])`, or [`LengthError`] (writing nothing).
+    fn points_at(&self, indices: &[u32], out: &mut [Self::Point]) -> Result<(), LengthError> {
         crate::batch::map_slice(indices, out, |i| self.point(i))
-    }
-
-    /// The first `count` points in a `heapless::Vec` of capacity `N`;
-    /// [`GeneratorError::CapacityExceeded`] if `count > N`. (Equivalent to
-    /// `self.iter_from(0).take(count).collect_heapless::<N>()` with [`Generator`].)
-    fn first<const N: usize>(
-        &self,
-        count: u32,
-    ) -> Result<heapless::Vec<Self::Point, N>, GeneratorError> {
-        if usize::try_from(count).map_or(true, |c| c > N) {
-            return Err(GeneratorError::CapacityExceeded);
-        }
-        collect_heapless(self.iter_from(0).take(count as usize))
     }
 }
 
@@ -170,12 +176,12 @@ pub trait Generator: Iterator + Sized {
     /// Writes the next `out.len()` points into `out`.
     ///
     /// # Errors
-    /// [`GeneratorError::IndexOverflow`] when the generator ends before `out` is full
-    /// (a sequence past index `u32::MAX`, a point set of fewer points); the points it
-    /// did yield are in `out`'s first elements then.
+    /// [`GeneratorError::Ended`] when the generator ends before `out` is full (a
+    /// sequence past index `u32::MAX`, a point set of fewer points); the points it did
+    /// yield are in `out`'s first elements then.
     fn fill(&mut self, out: &mut [Self::Item]) -> Result<(), GeneratorError> {
-        for o in out.iter_mut() {
-            *o = self.next().ok_or(GeneratorError::IndexOverflow)?;
+        for (produced, o) in out.iter_mut().enumerate() {
+            *o = self.next().ok_or(GeneratorError::Ended { produced })?;
         }
         Ok(())
     }
@@ -184,7 +190,8 @@ pub trait Generator: Iterator + Sized {
     /// generator must be limited with `take` first): [`collect_heapless`].
     ///
     /// # Errors
-    /// [`GeneratorError::CapacityExceeded`] if there are more than `N`.
+    /// [`GeneratorError::Length`] if there are more than `N` (`needed` is `N + 1`: the
+    /// count is not known without draining the iterator).
     fn collect_heapless<const N: usize>(
         self,
     ) -> Result<heapless::Vec<Self::Item, N>, GeneratorError> {
@@ -194,16 +201,18 @@ pub trait Generator: Iterator + Sized {
 
 impl<I: Iterator> Generator for I {}
 
-/// Collects an iterator into a `heapless::Vec` of capacity `N`, or
-/// [`GeneratorError::CapacityExceeded`] if it yields more than `N` items (so an
-/// endless iterator must be limited with `take` first).
-pub fn collect_heapless<T, const N: usize>(
+/// Collects an iterator into a `heapless::Vec` of capacity `N` ([`Generator::collect_heapless`]).
+fn collect_heapless<T, const N: usize>(
     items: impl IntoIterator<Item = T>,
 ) -> Result<heapless::Vec<T, N>, GeneratorError> {
     let mut out = heapless::Vec::new();
     for item in items {
-        out.push(item)
-            .map_err(|_| GeneratorError::CapacityExceeded)?;
+        out.push(item).map_err(|_| {
+            GeneratorError::Length(LengthError {
+                needed: N.saturating_add(1),
+                given: N,
+            })
+        })?;
     }
     Ok(out)
 }

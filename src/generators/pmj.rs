@@ -78,7 +78,7 @@
 //!
 //! let mut points = [[0u32; 2]; 16];
 //! let mut scratch = [0u32; pmj::scratch_words(16, Variant::Pmj02Bn)];
-//! pmj::fill(Variant::Pmj02Bn, 7, &mut points, &mut scratch).unwrap();
+//! pmj::points_into(&mut points, &mut scratch, Variant::Pmj02Bn, 7).unwrap();
 //! // The 16 points stratify the 4 x 4 grid: one point per cell.
 //! let mut cells = [false; 16];
 //! for [x, y] in points {
@@ -88,6 +88,7 @@
 //! ```
 
 use super::random::{Pcg32, hash32, hash32_pair};
+use crate::LengthError;
 
 /// The largest supported point count.
 pub const MAX_COUNT: usize = 1 << 16;
@@ -103,6 +104,7 @@ const MAX_VALID_STRATA: usize = 256;
 /// Which sequence to generate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum Variant {
     /// pmj02: each point uniform among its valid strata.
     Pmj02,
@@ -114,16 +116,12 @@ pub enum Variant {
 /// Why a pmj02 sequence could not be generated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum PmjError {
     /// The count is not a power of two in `1..=65_536`.
     UnsupportedCount(usize),
-    /// The scratch buffer is shorter than [`scratch_words`] requires.
-    ScratchTooSmall {
-        /// Words needed.
-        needed: usize,
-        /// Words given.
-        given: usize,
-    },
+    /// The scratch buffer is shorter than [`scratch_words`] requires (`needed` words).
+    Length(LengthError),
     /// A new point found no valid stratum. The construction above never gets here (every
     /// seed tried in the tests succeeds); the variant exists so that an impossible state
     /// is an error instead of a panic.
@@ -139,9 +137,7 @@ impl core::fmt::Display for PmjError {
             Self::UnsupportedCount(n) => {
                 write!(f, "pmj02 count {n} is not a power of two in 1..=65536")
             }
-            Self::ScratchTooSmall { needed, given } => {
-                write!(f, "pmj02 scratch needs {needed} words, got {given}")
-            }
+            Self::Length(e) => write!(f, "pmj02 scratch: {e}"),
             Self::NoValidStratum { index } => write!(f, "pmj02 point {index}: no valid stratum"),
         }
     }
@@ -188,39 +184,21 @@ pub const fn scratch_words(count: usize, variant: Variant) -> usize {
     }
 }
 
-/// Fill `out` with the first `out.len()` points of the sequence for `seed`.
+/// Writes the `out.len()` points of the set for `seed` into `out`.
 ///
 /// # Errors
 /// [`PmjError::UnsupportedCount`] unless `out.len()` is a power of two up to 65,536;
-/// [`PmjError::ScratchTooSmall`] if `scratch` is shorter than
+/// [`PmjError::Length`] if `scratch` is shorter than
 /// [`scratch_words`]`(out.len(), variant)`; nothing is written then.
-pub fn fill(
-    variant: Variant,
-    seed: u64,
+pub fn points_into(
     out: &mut [[u32; 2]],
     scratch: &mut [u32],
+    variant: Variant,
+    seed: u32,
 ) -> Result<(), PmjError> {
-    let mut iter = Pmj02Iter::new(variant, seed, out, scratch)?;
+    let mut iter = Pmj02Iter::new(out, scratch, variant, seed)?;
     for _ in iter.by_ref() {}
     iter.error().map_or(Ok(()), Err)
-}
-
-/// The first `N` points in a `heapless::Vec` (a convenience over [`fill`]).
-///
-/// # Errors
-/// As [`fill`] with a count of `N`.
-pub fn to_vec<const N: usize>(
-    variant: Variant,
-    seed: u64,
-    scratch: &mut [u32],
-) -> Result<heapless::Vec<[u32; 2], N>, PmjError> {
-    let mut v = heapless::Vec::new();
-    // `resize` only fails past the capacity, and the length asked for is the capacity.
-    if v.resize(N, [0, 0]).is_err() {
-        return Err(PmjError::UnsupportedCount(N));
-    }
-    fill(variant, seed, &mut v, scratch)?;
-    Ok(v)
 }
 
 /// The sequence as an iterator: each `next` places one more point into the output
@@ -248,12 +226,12 @@ impl<'a> Pmj02Iter<'a> {
     /// A generator that writes `out.len()` points into `out`.
     ///
     /// # Errors
-    /// As [`fill`].
+    /// As [`points_into`].
     pub fn new(
-        variant: Variant,
-        seed: u64,
         out: &'a mut [[u32; 2]],
         scratch: &'a mut [u32],
+        variant: Variant,
+        seed: u32,
     ) -> Result<Self, PmjError> {
         let count = out.len();
         let Some(m) = log2_count(count) else {
@@ -261,17 +239,19 @@ impl<'a> Pmj02Iter<'a> {
         };
         let needed = scratch_words(count, variant);
         if scratch.len() < needed {
-            return Err(PmjError::ScratchTooSmall {
+            return Err(PmjError::Length(LengthError {
                 needed,
                 given: scratch.len(),
-            });
+            }));
         }
         Ok(Self {
             out,
             scratch,
             variant,
-            rng: Pcg32::new(seed, 0x706d_6a30_3262_6e00),
-            shuffle_key: hash32_pair(seed as u32, (seed >> 32) as u32),
+            // The seed was a u64 before 0.2; for every seed below 2^32 these are the
+            // same values, so the points are unchanged.
+            rng: Pcg32::new(u64::from(seed), 0x706d_6a30_3262_6e00),
+            shuffle_key: hash32_pair(seed, 0),
             next: 0,
             count: 1 << m,
             level: 0,
@@ -1180,7 +1160,7 @@ mod tests {
         const COUNT: usize = 1024;
         let mut out = [[0u32; 2]; COUNT];
         let mut scratch = [0u32; scratch_words(COUNT, Variant::Pmj02Bn)];
-        let mut it = Pmj02Iter::new(Variant::Pmj02Bn, 3, &mut out, &mut scratch).unwrap();
+        let mut it = Pmj02Iter::new(&mut out, &mut scratch, Variant::Pmj02Bn, 3).unwrap();
         let mut probe = Pcg32::from_seed(99);
         for j in 0..COUNT {
             it.next().unwrap();
@@ -1241,7 +1221,7 @@ mod tests {
         const COUNT: usize = 4096;
         let mut out = [[0u32; 2]; COUNT];
         let mut scratch = [0u32; scratch_words(COUNT, Variant::Pmj02Bn)];
-        let mut it = Pmj02Iter::new(Variant::Pmj02Bn, 11, &mut out, &mut scratch).unwrap();
+        let mut it = Pmj02Iter::new(&mut out, &mut scratch, Variant::Pmj02Bn, 11).unwrap();
         let mut probe = Pcg32::from_seed(17);
         let (mut coarse_cases, mut fallbacks) = (0, 0);
         for j in 0..COUNT {
@@ -1355,7 +1335,7 @@ mod tests {
             const COUNT: usize = 1024;
             let mut out = [[0u32; 2]; COUNT];
             let mut scratch = [0u32; scratch_words(COUNT, Variant::Pmj02Bn)];
-            let mut it = Pmj02Iter::new(variant, 4, &mut out, &mut scratch).unwrap();
+            let mut it = Pmj02Iter::new(&mut out, &mut scratch, variant, 4).unwrap();
             let mut probe = Pcg32::from_seed(8);
             for _ in 0..COUNT {
                 it.next().unwrap();
@@ -1396,18 +1376,18 @@ mod tests {
         for n in [0usize, 3, 6, 12] {
             let mut out = [[0u32; 2]; 12];
             assert_eq!(
-                fill(Variant::Pmj02, 1, &mut out[..n], &mut scratch),
+                points_into(&mut out[..n], &mut scratch, Variant::Pmj02, 1),
                 Err(PmjError::UnsupportedCount(n))
             );
         }
         let mut out = [[0u32; 2]; 16];
         let needed = scratch_words(16, Variant::Pmj02Bn);
         assert_eq!(
-            fill(Variant::Pmj02Bn, 1, &mut out, &mut scratch[..needed - 1]),
-            Err(PmjError::ScratchTooSmall {
+            points_into(&mut out, &mut scratch[..needed - 1], Variant::Pmj02Bn, 1),
+            Err(PmjError::Length(LengthError {
                 needed,
                 given: needed - 1
-            })
+            }))
         );
         assert_eq!(scratch_words(3, Variant::Pmj02), 0);
         assert_eq!(scratch_words(1 << 16, Variant::Pmj02), 34_816);

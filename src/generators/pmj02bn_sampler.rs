@@ -10,7 +10,7 @@
 //! than with a fresh net (see `docs/report.md`, "The seed's conditions").
 //!
 //! - **Tables:** the caller owns them (the library never allocates): `sets` sequences
-//!   of `set_len` points, one after the other, filled by [`Pmj02BnSampler::fill_tables`]
+//!   of `set_len` points, one after the other, filled by [`Pmj02BnSampler::tables_into`]
 //!   (or any pmj02bn points of the caller's).
 //! - **Dimensions** are numbered as in pbrt: a 2-D request at dimension `d` reads
 //!   sequence `(d / 2) mod sets` and shifts it by the blue-noise offsets of dimensions
@@ -33,7 +33,7 @@
 //! // Two shared sequences of 16 points (pbrt uses 5 of 65,536).
 //! let mut tables = [[0u32; 2]; 2 * 16];
 //! let mut scratch = [0u32; pmj::scratch_words(16, Variant::Pmj02Bn)];
-//! Pmj02BnSampler::fill_tables(7, 2, &mut tables, &mut scratch)?;
+//! Pmj02BnSampler::tables_into(&mut tables, &mut scratch, 2, 7)?;
 //! let sampler = Pmj02BnSampler::new(&tables, 2, 0)?;
 //!
 //! // Pixel (3, 5): 16 light samples at dimensions 2 and 3, 16 1-D samples at 4.
@@ -57,7 +57,7 @@ use super::GeneratorError;
 use super::blue_noise::blue_noise_offset;
 use super::pmj::{self, PmjError, Variant};
 use super::random::hash32_pair;
-use crate::LengthMismatch;
+use crate::LengthError;
 
 /// Shared pmj02bn sequences read per pixel with a blue-noise toroidal shift (see the
 /// [module docs](self)).
@@ -74,7 +74,7 @@ impl<'t> Pmj02BnSampler<'t> {
     /// after the other; `seed` picks the 1-D samples' permutations.
     ///
     /// # Errors
-    /// [`GeneratorError::LengthMismatch`] (`input`: the tables' length, `output`: the
+    /// [`GeneratorError::LengthError`] (`input`: the tables' length, `output`: the
     /// next length that would do) if `sets` is 0, `tables` is empty, or `tables.len()`
     /// is not a multiple of `sets`.
     pub fn new(tables: &'t [[u32; 2]], sets: usize, seed: u32) -> Result<Self, GeneratorError> {
@@ -82,9 +82,9 @@ impl<'t> Pmj02BnSampler<'t> {
             // `input` is the tables' length, `output` the nearest length that holds a
             // whole, non-zero number of points per set (0 when `sets` is 0).
             let whole = tables.len().div_ceil(sets.max(1)).max(1) * sets;
-            return Err(GeneratorError::LengthMismatch(LengthMismatch {
-                input: tables.len(),
-                output: whole,
+            return Err(GeneratorError::Length(LengthError {
+                needed: tables.len(),
+                given: whole,
             }));
         }
         Ok(Self {
@@ -101,13 +101,13 @@ impl<'t> Pmj02BnSampler<'t> {
     ///
     /// # Errors
     /// [`PmjError::UnsupportedCount`] if `sets` is 0 or does not divide `tables.len()`
-    /// into power-of-two counts up to 65,536; [`PmjError::ScratchTooSmall`] as
-    /// [`pmj::fill`]. Nothing is written then.
-    pub fn fill_tables(
-        seed: u64,
-        sets: usize,
+    /// into power-of-two counts up to 65,536; [`PmjError::Length`] as
+    /// [`pmj::points_into`]. Nothing is written then.
+    pub fn tables_into(
         tables: &mut [[u32; 2]],
         scratch: &mut [u32],
+        sets: usize,
+        seed: u32,
     ) -> Result<(), PmjError> {
         let set_len = tables.len().checked_div(sets).unwrap_or(0);
         if set_len == 0 || set_len * sets != tables.len() {
@@ -118,14 +118,14 @@ impl<'t> Pmj02BnSampler<'t> {
             return Err(PmjError::UnsupportedCount(set_len));
         }
         if scratch.len() < needed {
-            return Err(PmjError::ScratchTooSmall {
+            return Err(PmjError::Length(LengthError {
                 needed,
                 given: scratch.len(),
-            });
+            }));
         }
         let mut s = seed;
         for set in tables.chunks_exact_mut(set_len) {
-            pmj::fill(Variant::Pmj02Bn, s, set, scratch)?;
+            pmj::points_into(set, scratch, Variant::Pmj02Bn, s)?;
             s = s.wrapping_add(1);
         }
         Ok(())

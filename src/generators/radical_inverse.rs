@@ -243,7 +243,7 @@ mod tests {
     fn sequence_adapters_agree_with_the_point_function() {
         let s = VanDerCorput4::new();
         let mut out = [0u32; 100];
-        s.fill(u32::MAX - 99, &mut out).unwrap();
+        s.points_from(u32::MAX - 99, &mut out).unwrap();
         assert!(
             out.iter()
                 .zip(u32::MAX - 99..=u32::MAX)
@@ -251,19 +251,23 @@ mod tests {
         );
         let mut one_more = [0u32; 101];
         assert_eq!(
-            s.fill(u32::MAX - 99, &mut one_more),
+            s.points_from(u32::MAX - 99, &mut one_more),
             Err(crate::generators::GeneratorError::IndexOverflow)
         );
         assert_eq!(s.iter_from(u32::MAX - 2).count(), 3);
-        let v = s.first::<16>(16).unwrap();
+        use crate::generators::{Generator, GeneratorError};
+        let v = s.iter_from(0).take(16).collect_heapless::<16>().unwrap();
         assert!(
             v.iter()
                 .zip(0..)
                 .all(|(&u, i)| u == van_der_corput_base4(i))
         );
         assert_eq!(
-            s.first::<16>(17),
-            Err(crate::generators::GeneratorError::CapacityExceeded)
+            s.iter_from(0).take(17).collect_heapless::<16>(),
+            Err(GeneratorError::Length(crate::LengthError {
+                needed: 17,
+                given: 16
+            }))
         );
         let idx = [5u32, 9, 1 << 31];
         let mut pts = [0u32; 3];

@@ -41,10 +41,12 @@ impl Pcg32 {
         rng
     }
 
-    /// A generator from a single seed (stream 0xda3e39cb94b95bdb, the reference default).
+    /// A generator from a `u32` seed, the crate's one seed type (stream
+    /// 0xda3e39cb94b95bdb, the reference default); [`new`](Self::new) takes the
+    /// reference's full 64-bit state and stream.
     #[must_use]
-    pub const fn from_seed(seed: u64) -> Self {
-        Self::new(seed, 0xda3e_39cb_94b9_5bdb)
+    pub const fn from_seed(seed: u32) -> Self {
+        Self::new(seed as u64, 0xda3e_39cb_94b9_5bdb)
     }
 
     const fn step(&mut self) {

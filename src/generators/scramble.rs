@@ -131,6 +131,7 @@ pub const fn owen_base4(u: u32, seed: u32) -> u32 {
 /// A randomization of 0.32 samples together with its parameter.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum Randomization {
     /// The samples as they are.
     #[default]
@@ -182,7 +183,7 @@ mod tests {
 
     /// A seeded stream of test inputs.
     fn random_inputs(seed: u32) -> impl Iterator<Item = u32> {
-        crate::generators::random::Pcg32::from_seed(u64::from(seed))
+        crate::generators::random::Pcg32::from_seed(seed)
     }
 
     /// All bits at and above `2^(32 - bits)`: the first `bits` binary digits.

@@ -192,14 +192,14 @@ mod tests {
     fn check_sequence(s: Sobol02, what: &str) {
         let max_m = if cfg!(miri) { 6 } else { 16 };
         let mut pts = std::vec![[0u32; 2]; 1 << max_m];
-        s.fill(0, &mut pts).unwrap();
+        s.points_from(0, &mut pts).unwrap();
         for m in 0..=max_m {
             assert_net(&pts[..1 << m], m, what);
         }
         // Later aligned blocks are nets too (the sequence property).
         for (start, m) in [(3u32 << 10, 10u32), (0xffff_0000, 16), (12345 << 8, 8)] {
             let mut block = std::vec![[0u32; 2]; 1 << m];
-            s.fill(start, &mut block).unwrap();
+            s.points_from(start, &mut block).unwrap();
             assert_net(&block, m, what);
         }
     }
@@ -222,7 +222,7 @@ mod tests {
         // Cranley-Patterson rotation breaks elementary intervals: the checker must see it.
         let s = Sobol02::randomized(Randomization::CranleyPatterson(0x1234_5678));
         let mut pts = std::vec![[0u32; 2]; 1 << 8];
-        s.fill(0, &mut pts).unwrap();
+        s.points_from(0, &mut pts).unwrap();
         let broken = std::panic::catch_unwind(|| assert_net(&pts, 8, "cp"));
         assert!(broken.is_err());
     }

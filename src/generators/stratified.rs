@@ -15,7 +15,7 @@
 //! use trisample::generators::stratified::Stratified1d;
 //!
 //! // 4 jittered samples, in stratum order: one in each quarter of [0, 1).
-//! for (i, u) in Stratified1d::new(Pcg32::from_seed(1), 4).enumerate() {
+//! for (i, u) in Stratified1d::new(4, Pcg32::from_seed(1)).enumerate() {
 //!     assert_eq!((u >> 30) as usize, i);
 //! }
 //! ```
@@ -72,7 +72,7 @@ pub struct Stratified1d {
 impl Stratified1d {
     /// `count` samples drawn with `rng`.
     #[must_use]
-    pub const fn new(rng: Pcg32, count: u32) -> Self {
+    pub const fn new(count: u32, rng: Pcg32) -> Self {
         Self {
             rng,
             next: 0,
@@ -80,9 +80,12 @@ impl Stratified1d {
         }
     }
 
-    /// Fills `out` with `out.len()` stratified samples (strata of width `1/out.len()`);
+    /// Writes the whole set of `out.len()` stratified samples into `out` (strata of
+    /// width `1/out.len()`).
+    ///
+    /// # Errors
     /// [`GeneratorError::IndexOverflow`] if `out` has more than `u32::MAX` elements.
-    pub fn fill(rng: Pcg32, out: &mut [u32]) -> Result<(), GeneratorError> {
+    pub fn points_into(out: &mut [u32], rng: Pcg32) -> Result<(), GeneratorError> {
         let count = count_of(out.len())?;
         let mut it = Self {
             rng,
@@ -121,7 +124,7 @@ pub struct Stratified2d {
 impl Stratified2d {
     /// An `nx × ny` grid drawn with `rng`; a zero dimension gives no samples.
     #[must_use]
-    pub const fn new(rng: Pcg32, nx: u32, ny: u32) -> Self {
+    pub const fn new(nx: u32, ny: u32, rng: Pcg32) -> Self {
         Self {
             rng,
             next: 0,
@@ -130,17 +133,24 @@ impl Stratified2d {
         }
     }
 
-    /// Fills `out` with the `nx · ny` samples, or returns
-    /// [`GeneratorError::LengthMismatch`] (writing nothing) if `out.len() != nx · ny`.
-    pub fn fill(rng: Pcg32, nx: u32, ny: u32, out: &mut [[u32; 2]]) -> Result<(), GeneratorError> {
+    /// Writes the whole set of `nx · ny` samples into `out`.
+    ///
+    /// # Errors
+    /// [`GeneratorError::Length`] (writing nothing) if `out.len() != nx · ny`.
+    pub fn points_into(
+        out: &mut [[u32; 2]],
+        nx: u32,
+        ny: u32,
+        rng: Pcg32,
+    ) -> Result<(), GeneratorError> {
         let cells = u64::from(nx) * u64::from(ny);
         if count_of(out.len())? != cells {
-            return Err(GeneratorError::LengthMismatch(crate::LengthMismatch {
-                input: usize::try_from(cells).unwrap_or(usize::MAX),
-                output: out.len(),
+            return Err(GeneratorError::Length(crate::LengthError {
+                needed: usize::try_from(cells).unwrap_or(usize::MAX),
+                given: out.len(),
             }));
         }
-        let mut it = Self::new(rng, nx, ny);
+        let mut it = Self::new(nx, ny, rng);
         for o in out.iter_mut() {
             *o = it.next().unwrap_or([0; 2]);
         }
@@ -196,7 +206,7 @@ mod tests {
     extern crate std;
     use super::*;
     use crate::generators::Generator;
-    use crate::generators::collect_heapless;
+
     use std::vec::Vec;
 
     #[test]
@@ -214,7 +224,7 @@ mod tests {
     #[test]
     fn one_sample_per_stratum_for_any_count() {
         for n in [1u32, 2, 3, 7, 64, 100, 1000, 4096] {
-            let pts: Vec<u32> = Stratified1d::new(Pcg32::from_seed(u64::from(n)), n).collect();
+            let pts: Vec<u32> = Stratified1d::new(n, Pcg32::from_seed(n)).collect();
             assert_eq!(pts.len(), n as usize);
             for (i, &u) in pts.iter().enumerate() {
                 // Stratum i of n in exact rationals: i/n <= u/2^32 < (i+1)/n.
@@ -232,7 +242,7 @@ mod tests {
         // One stratum of 3: offsets cover the whole stratum evenly (4 bins).
         let mut bins = [0u32; 4];
         for seed in 0..8000 {
-            let u = Stratified1d::new(Pcg32::from_seed(seed), 3).nth(1).unwrap();
+            let u = Stratified1d::new(3, Pcg32::from_seed(seed)).nth(1).unwrap();
             let (lo, hi) = stratum(1, 3);
             let frac = (u64::from(u) - lo) * 4 / (hi - lo);
             bins[frac as usize] += 1;
@@ -243,7 +253,7 @@ mod tests {
     #[test]
     fn grid_samples_fall_in_their_cells() {
         let (nx, ny) = (5u32, 3u32);
-        let pts: Vec<[u32; 2]> = Stratified2d::new(Pcg32::from_seed(4), nx, ny).collect();
+        let pts: Vec<[u32; 2]> = Stratified2d::new(nx, ny, Pcg32::from_seed(4)).collect();
         assert_eq!(pts.len(), 15);
         for (k, &[x, y]) in pts.iter().enumerate() {
             let (ix, iy) = ((k as u64) % 5, (k as u64) / 5);
@@ -251,22 +261,22 @@ mod tests {
             assert!(stratum(ix, 5).0 <= x && x < stratum(ix, 5).1);
             assert!(stratum(iy, 3).0 <= y && y < stratum(iy, 3).1);
         }
-        assert_eq!(Stratified2d::new(Pcg32::from_seed(4), 0, 3).count(), 0);
+        assert_eq!(Stratified2d::new(0, 3, Pcg32::from_seed(4)).count(), 0);
     }
 
     #[test]
     fn fill_matches_the_iterator_and_checks_lengths() {
         let mut a = [0u32; 37];
-        Stratified1d::fill(Pcg32::from_seed(9), &mut a).unwrap();
-        let b: Vec<u32> = Stratified1d::new(Pcg32::from_seed(9), 37).collect();
+        Stratified1d::points_into(&mut a, Pcg32::from_seed(9)).unwrap();
+        let b: Vec<u32> = Stratified1d::new(37, Pcg32::from_seed(9)).collect();
         assert_eq!(a[..], b[..]);
         let mut g = [[0u32; 2]; 12];
-        Stratified2d::fill(Pcg32::from_seed(9), 4, 3, &mut g).unwrap();
-        let h: Vec<[u32; 2]> = Stratified2d::new(Pcg32::from_seed(9), 4, 3).collect();
+        Stratified2d::points_into(&mut g, 4, 3, Pcg32::from_seed(9)).unwrap();
+        let h: Vec<[u32; 2]> = Stratified2d::new(4, 3, Pcg32::from_seed(9)).collect();
         assert_eq!(g[..], h[..]);
         assert!(matches!(
-            Stratified2d::fill(Pcg32::from_seed(9), 4, 4, &mut g),
-            Err(GeneratorError::LengthMismatch(_))
+            Stratified2d::points_into(&mut g, 4, 4, Pcg32::from_seed(9)),
+            Err(GeneratorError::Length(_))
         ));
         let mut r = [0u32; 5];
         Random1d(Pcg32::new(42, 54)).fill(&mut r).unwrap();
@@ -275,11 +285,19 @@ mod tests {
         let mut r2 = [[0u32; 2]; 2];
         Random2d(Pcg32::new(42, 54)).fill(&mut r2).unwrap();
         assert_eq!(r2, [[0xa15c02b7, 0x7b47f409], [0xba1d3330, 0x83d2f293]]);
-        let v = collect_heapless::<_, 8>(Random1d(Pcg32::from_seed(1)).take(8)).unwrap();
+        let v = Random1d(Pcg32::from_seed(1))
+            .take(8)
+            .collect_heapless::<8>()
+            .unwrap();
         assert_eq!(v.len(), 8);
         assert_eq!(
-            collect_heapless::<_, 8>(Random1d(Pcg32::from_seed(1)).take(9)),
-            Err(GeneratorError::CapacityExceeded)
+            Random1d(Pcg32::from_seed(1))
+                .take(9)
+                .collect_heapless::<8>(),
+            Err(GeneratorError::Length(crate::LengthError {
+                needed: 9,
+                given: 8
+            }))
         );
     }
 }

@@ -2,7 +2,7 @@
 
 use super::SphericalTriangle;
 use super::vector::narrow;
-use crate::batch::{LengthMismatch, map_slice};
+use crate::batch::{LengthError, map_slice};
 use crate::sample_format::sample_from_f64;
 use crate::triangle::{basu_owen, low_distortion};
 
@@ -34,24 +34,24 @@ impl SphericalTriangle {
     /// [`sample`](Self::sample) over a slice: `out[i] = self.sample(samples[i])`.
     ///
     /// # Errors
-    /// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
+    /// [`LengthError`] when the lengths differ; `out` is then left untouched.
     pub fn sample_slice(
         &self,
         samples: &[[f32; 2]],
         out: &mut [[f32; 3]],
-    ) -> Result<(), LengthMismatch> {
+    ) -> Result<(), LengthError> {
         map_slice(samples, out, |u| self.sample(u))
     }
 
     /// [`sample_basu_owen`](Self::sample_basu_owen) over a slice.
     ///
     /// # Errors
-    /// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
+    /// [`LengthError`] when the lengths differ; `out` is then left untouched.
     pub fn sample_basu_owen_slice(
         &self,
         samples: &[u32],
         out: &mut [[f32; 3]],
-    ) -> Result<(), LengthMismatch> {
+    ) -> Result<(), LengthError> {
         map_slice(samples, out, |u| self.sample_basu_owen(u))
     }
 }

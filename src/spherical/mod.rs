@@ -148,7 +148,7 @@
 //! use trisample::spherical::SphericalTriangle;
 //!
 //! // The octant x, y, z ≥ 0, as seen from the origin: solid angle π/2.
-//! let t = SphericalTriangle::new([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0])?;
+//! let t = SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])?;
 //! assert!((t.solid_angle() - core::f32::consts::FRAC_PI_2).abs() < 1e-6);
 //! // Arvo's map: a 2-D sample to a unit direction, uniform in solid angle.
 //! let w = t.sample([0.25, 0.5]);
@@ -199,6 +199,7 @@ const TWO_PI_BELOW: f32 = core::f32::consts::TAU.next_down();
 /// Why three directions do not make a spherical triangle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum SphericalTriangleError {
     /// A vertex coordinate is NaN or infinite.
     NonFinite,
@@ -271,7 +272,7 @@ pub struct SphericalTriangle {
 /// zero or not finite.
 #[must_use]
 pub fn solid_angle(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> Option<f32> {
-    SphericalTriangle::new(a, b, c)
+    SphericalTriangle::new([a, b, c])
         .ok()
         .map(|t| t.solid_angle())
 }
@@ -284,7 +285,8 @@ impl SphericalTriangle {
     /// [`SphericalTriangleError::NonFinite`] when a coordinate is NaN or infinite,
     /// [`SphericalTriangleError::ZeroLength`] when a vertex is zero. Degenerate
     /// (collinear, coincident, antipodal) triangles are accepted (module docs).
-    pub fn new(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> Result<Self, SphericalTriangleError> {
+    pub fn new(vertices: [[f32; 3]; 3]) -> Result<Self, SphericalTriangleError> {
+        let [a, b, c] = vertices;
         if !a.iter().chain(&b).chain(&c).all(|x| x.is_finite()) {
             return Err(SphericalTriangleError::NonFinite);
         }

@@ -56,6 +56,7 @@ use crate::geometry;
 /// The mapping to sample the light with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum Choice {
     /// [`basu_owen`](crate::basu_owen) on the 1-D samples (base-4 van der Corput with
     /// a blue-noise Cranley–Patterson rotation, or
@@ -68,6 +69,7 @@ pub enum Choice {
 /// Where the renderer's 2-D samples, the alternative to Basu–Owen, come from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum TwoDimensionalSamples {
     /// pbrt-v4's design: shared pmj02bn sequences, shifted per pixel by a blue-noise
     /// offset ([`Pmj02BnSampler`](crate::generators::pmj02bn_sampler::Pmj02BnSampler)).

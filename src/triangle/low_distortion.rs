@@ -12,7 +12,7 @@
 //! | [`sample`] / [`invert`] | `[u32; 2]` ↔ [`Barycentric`] | exact: a shift and subtractions |
 //! | [`sample_f32`] / [`invert_f32`] | `[f32; 2]` ↔ `[f32; 3]` | `f32`, pbrt-v4's formulas |
 //! | [`pdf`] | density | `2` |
-//! | [`sample_slice`], [`invert_slice`] | slices | the scalar maps over slices |
+//! | [`LowDistortion`]`::{sample_slice, invert_slice}` ([`Mapping`](crate::Mapping)) | slices | the scalar maps over slices |
 //!
 //! # Exactness of the fixed-point map
 //!
@@ -44,7 +44,6 @@
 //! ```
 
 use crate::barycentric::Barycentric;
-use crate::batch::{LengthMismatch, map_slice};
 use crate::sample_format::clamp_unit_f32;
 use crate::sample_format::saturate_u32;
 
@@ -129,22 +128,6 @@ pub fn invert_f32(b: [f32; 3]) -> [f32; 2] {
         [2.0 * b0, b0 + b1]
     };
     u.map(clamp_unit_f32)
-}
-
-/// [`sample`] over a slice: `out[i] = sample(samples[i])`.
-///
-/// # Errors
-/// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
-pub fn sample_slice(samples: &[[u32; 2]], out: &mut [Barycentric]) -> Result<(), LengthMismatch> {
-    map_slice(samples, out, sample)
-}
-
-/// [`invert`] over a slice: `out[i] = invert(points[i])`.
-///
-/// # Errors
-/// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
-pub fn invert_slice(points: &[Barycentric], out: &mut [[u32; 2]]) -> Result<(), LengthMismatch> {
-    map_slice(points, out, invert)
 }
 
 #[cfg(test)]

@@ -19,10 +19,6 @@ pub mod square_root;
 pub mod vertices;
 pub mod world;
 
-/// The square-root map under its first name: all three maps are uniform, so the module
-/// is now [`square_root`]; this name stays for existing code.
-pub use square_root as uniform;
-
 /// The density of a uniform distribution over the reference triangle with respect to
 /// area in `(b0, b1)`: `1 / area = 2`. Every planar mapping here is measure-preserving,
 /// so each family's `pdf` returns this.

@@ -10,7 +10,7 @@
 //! | [`sample`] / [`invert`] | `[u32; 2]` ↔ [`Barycentric`] | integers, exact integer square root |
 //! | [`sample_f32`] / [`invert_f32`] | `[f32; 2]` ↔ `[f32; 3]` | `f32` (`libm::sqrtf`, or std's with the `std` feature), pbrt's formula |
 //! | [`pdf`] | density | `2` |
-//! | [`sample_slice`], [`invert_slice`] | slices | the scalar maps over slices |
+//! | [`SquareRoot`]`::{sample_slice, invert_slice}` ([`Mapping`](crate::Mapping)) | slices | the scalar maps over slices |
 //!
 //! # Rounding of the fixed-point map
 //!
@@ -61,7 +61,6 @@
 //! ```
 
 use crate::barycentric::Barycentric;
-use crate::batch::{LengthMismatch, map_slice};
 use crate::sample_format::clamp_unit_f32;
 use crate::sample_format::saturate_u32;
 
@@ -148,22 +147,6 @@ pub fn invert_f32(b: [f32; 3]) -> [f32; 2] {
     let s = b1 + clamp_unit_f32(b[2]);
     let u1 = if s > 0.0 { b1 / s } else { 0.0 };
     [clamp_unit_f32(s * s), clamp_unit_f32(u1)]
-}
-
-/// [`sample`] over a slice: `out[i] = sample(samples[i])`.
-///
-/// # Errors
-/// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
-pub fn sample_slice(samples: &[[u32; 2]], out: &mut [Barycentric]) -> Result<(), LengthMismatch> {
-    map_slice(samples, out, sample)
-}
-
-/// [`invert`] over a slice: `out[i] = invert(points[i])`.
-///
-/// # Errors
-/// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
-pub fn invert_slice(points: &[Barycentric], out: &mut [[u32; 2]]) -> Result<(), LengthMismatch> {
-    map_slice(points, out, invert)
 }
 
 #[cfg(test)]

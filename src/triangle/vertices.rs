@@ -40,8 +40,8 @@
 //! assert!((px - 1.0).abs() < 1e-6 && (py - 1.0).abs() < 1e-6);
 //! ```
 
-use crate::barycentric::Barycentric;
-use crate::batch::{LengthMismatch, map_slice};
+use crate::barycentric::{Barycentric, Barycentric64};
+use crate::batch::{LengthError, map_slice};
 
 /// The point `b0·A + b1·B + b2·C` of the triangle `[A, B, C]` with `i32` fixed-point
 /// coordinates, each rounded to nearest with ties towards `+∞`.
@@ -61,6 +61,23 @@ pub fn point<const N: usize>(b: Barycentric, triangle: &[[i32; N]; 3]) -> [i32; 
         let rounded = (sum + (1 << 31)) >> 32;
         // In [min, max] of the three coordinates (module docs), so the clamp never
         // changes the value; it only makes the conversion visibly total.
+        rounded.clamp(i128::from(i32::MIN), i128::from(i32::MAX)) as i32
+    })
+}
+
+/// [`point`] for the 64-bit weights of a [`Barycentric64`] (the mesh sampler's and
+/// `FixedTriangle::sample::<BasuOwen64>`'s), with the same rounding: to nearest, ties
+/// towards `+∞`, exact in `i128` (`|each product| < 2^95`, the weights sum to `2^64`).
+#[inline]
+#[must_use]
+#[allow(clippy::cast_possible_truncation)] // in the bounding box: fits i32
+pub(crate) fn point_64<const N: usize>(b: Barycentric64, triangle: &[[i32; N]; 3]) -> [i32; N] {
+    let [w0, w1, w2] = b.to_bits().map(i128::from);
+    let [a, bv, c] = triangle;
+    core::array::from_fn(|i| {
+        let get = |v: &[i32; N]| v.get(i).map_or(0, |&x| i128::from(x));
+        let sum = w0 * get(a) + w1 * get(bv) + w2 * get(c);
+        let rounded = (sum + (1 << 63)) >> 64;
         rounded.clamp(i128::from(i32::MIN), i128::from(i32::MAX)) as i32
     })
 }
@@ -116,12 +133,12 @@ pub(crate) fn combine_f32<const N: usize>(w: [f64; 3], triangle: &[[f32; N]; 3])
 /// [`point`] over a slice of barycentrics on one triangle.
 ///
 /// # Errors
-/// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
+/// [`LengthError`] when the lengths differ; `out` is then left untouched.
 pub fn point_slice<const N: usize>(
     points: &[Barycentric],
     triangle: &[[i32; N]; 3],
     out: &mut [[i32; N]],
-) -> Result<(), LengthMismatch> {
+) -> Result<(), LengthError> {
     map_slice(points, out, |b| point(b, triangle))
 }
 
@@ -129,12 +146,12 @@ pub fn point_slice<const N: usize>(
 /// every element when a vertex is not finite.
 ///
 /// # Errors
-/// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
+/// [`LengthError`] when the lengths differ; `out` is then left untouched.
 pub fn point_f32_slice<const N: usize>(
     points: &[[f32; 3]],
     triangle: &[[f32; N]; 3],
     out: &mut [Option<[f32; N]>],
-) -> Result<(), LengthMismatch> {
+) -> Result<(), LengthError> {
     map_slice(points, out, |b| point_f32(b, triangle))
 }
 

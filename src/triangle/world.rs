@@ -54,13 +54,15 @@
 //! unit from it (see [`Barycentric::from_f64`]).
 
 use super::mapping::{Mapping, Point};
-use super::vertices::{combine_f32, point as point_fixed};
+use super::vertices::combine_f32;
+#[allow(unused_imports)] // the docs' links
 use crate::barycentric::{Barycentric, Barycentric64};
 use crate::geometry;
 
 /// Why three vertices do not make a [`Triangle`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum TriangleError {
     /// A vertex coordinate is NaN or infinite.
     NonFinite,
@@ -191,36 +193,54 @@ impl<const N: usize> FixedTriangle<N> {
         geometry::area_i32(&self.vertices)
     }
 
-    /// `1/area` with respect to area in squared raw units; `0` for a degenerate
-    /// triangle.
+    /// `1/area` with respect to area in squared raw units, as `f32` like
+    /// [`Triangle::pdf`] (capped at `f32::MAX`); `0` for a degenerate triangle.
     #[must_use]
-    pub fn pdf(&self) -> f64 {
+    #[allow(clippy::cast_possible_truncation)] // the density's one rounding to f32
+    pub fn pdf(&self) -> f32 {
         let a = self.area();
-        if a > 0.0 { 1.0 / a } else { 0.0 }
+        if a > 0.0 {
+            ((1.0 / a) as f32).min(f32::MAX)
+        } else {
+            0.0
+        }
     }
 
-    /// The point `b0·A + b1·B + b2·C`, computed exactly and rounded once to nearest
-    /// (ties towards `+∞`): [`vertices::point`](super::vertices::point).
+    /// Whether the area is zero (collinear or coincident vertices; exactly, from the
+    /// integer cross product).
     #[must_use]
-    pub fn point(&self, b: Barycentric) -> [i32; N] {
-        point_fixed(b, &self.vertices)
+    pub fn is_degenerate(&self) -> bool {
+        self.area() == 0.0
     }
 
-    /// The point of sample `u` under a 32-bit mapping `M`.
+    /// The point `b0·A + b1·B + b2·C` of a point of the reference triangle
+    /// ([`Barycentric`] or [`Barycentric64`]), computed exactly and rounded once to
+    /// nearest (ties towards `+∞`): [`vertices::point`](super::vertices::point).
     #[must_use]
-    pub fn sample<M: Mapping<Point = Barycentric>>(&self, u: M::Sample) -> [i32; N] {
+    pub fn point<P: Point>(&self, b: P) -> [i32; N] {
+        b.combine_fixed(&self.vertices)
+    }
+
+    /// The point of sample `u` under the mapping `M` (any family, 32- or 64-bit):
+    /// `self.point(M::sample(u))`.
+    #[must_use]
+    pub fn sample<M: Mapping>(&self, u: M::Sample) -> [i32; N] {
         self.point(M::sample(u))
     }
 
+    /// The barycentrics of `p`'s projection onto the triangle's plane, clamped into the
+    /// triangle (computed in `f64` from the exact integer edges); the vertex `C` for a
+    /// degenerate triangle.
+    #[must_use]
+    pub fn barycentric<P: Point>(&self, p: [i32; N]) -> P {
+        let (b0, b1) = geometry::barycentric_i32(&self.vertices, p);
+        P::from_f64(b0, b1)
+    }
+
     /// The sample of mapping `M` whose cell contains `p`'s projection onto the plane,
-    /// clamped into the triangle (computed in `f64`).
+    /// clamped into the triangle ([`barycentric`](Self::barycentric)).
     #[must_use]
     pub fn invert<M: Mapping>(&self, p: [i32; N]) -> M::Sample {
-        let (b0, b1) = geometry::barycentric_i32(&self.vertices, p);
-        M::invert(M::Point::from_f64(b0, b1))
+        M::invert(self.barycentric(p))
     }
 }
-
-// Keep the 64-bit point type in scope for the docs' links.
-#[allow(unused_imports)]
-use Barycentric64 as _;

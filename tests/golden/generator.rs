@@ -26,7 +26,7 @@ use trisample::generators::random::{Pcg32, hash32, hash32_pair};
 use trisample::generators::sobol::sobol02;
 use trisample::mesh::{Mesh, MeshSample};
 use trisample::spherical::SphericalTriangle;
-use trisample::triangle::{low_distortion, uniform};
+use trisample::triangle::{low_distortion, square_root};
 use trisample::{Barycentric, Barycentric64};
 
 /// One golden result: a function name, its input words and its output words.
@@ -118,8 +118,13 @@ pub fn for_each_record(f: &mut dyn FnMut(&Record<'_>)) {
         basu_owen::sample_f32,
         basu_owen::invert_f32,
     );
-    mapping_2d(f, "uniform::sample", uniform::sample);
-    inverse_2d(f, "uniform::invert", uniform::sample, uniform::invert);
+    mapping_2d(f, "square_root::sample", square_root::sample);
+    inverse_2d(
+        f,
+        "square_root::invert",
+        square_root::sample,
+        square_root::invert,
+    );
     mapping_2d(f, "low_distortion::sample", low_distortion::sample);
     inverse_2d(
         f,
@@ -170,7 +175,7 @@ pub const SPHERICAL_SAMPLES: [[f32; 2]; 4] =
 /// directions) on [`SPHERICAL_TRIANGLES`]; inputs are the 9 vertex words first.
 fn spherical(f: &mut dyn FnMut(&Record<'_>)) {
     for v in SPHERICAL_TRIANGLES {
-        let Ok(t) = SphericalTriangle::new(v[0], v[1], v[2]) else {
+        let Ok(t) = SphericalTriangle::new([v[0], v[1], v[2]]) else {
             continue;
         };
         let mut input = [0u32; 12];

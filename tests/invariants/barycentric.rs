@@ -64,7 +64,7 @@ pub fn constructors(b0: u32, b1: u32, b2: u32) {
         }
         Err(BarycentricError::OutsideTriangle) => assert!(pair > ONE_32),
         Err(BarycentricError::Vertex) => assert_eq!(pair, 0),
-        Err(BarycentricError::SumNotOne) => panic!("from_b0_b1 cannot fail the sum"),
+        Err(e) => panic!("from_b0_b1: undocumented error {e:?}"),
     }
 }
 
@@ -96,7 +96,7 @@ pub fn constructors_64(b0: u64, b1: u64, b2: u64) {
         }
         Err(BarycentricError::OutsideTriangle) => assert!(pair > ONE_64),
         Err(BarycentricError::Vertex) => assert_eq!(pair, 0),
-        Err(BarycentricError::SumNotOne) => panic!("from_b0_b1 cannot fail the sum"),
+        Err(e) => panic!("from_b0_b1: undocumented error {e:?}"),
     }
 }
 

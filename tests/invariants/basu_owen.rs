@@ -98,7 +98,7 @@ pub fn sample_f32(bits: u32) {
 /// if `b0 + b1 > 1`, and move vertex `C` inside by `2^-32`.
 pub fn barycentric_from_f32(bits0: u32, bits1: u32) -> Barycentric {
     let (f0, f1) = (f32::from_bits(bits0), f32::from_bits(bits1));
-    let p = basu_owen::barycentric_from_f32(f0, f1);
+    let p = trisample::Barycentric::from_f32(f0, f1);
     assert_exact_sum(p);
     let [b0, b1, _] = p.to_bits().map(u64::from);
     let (x, y) = (
@@ -126,14 +126,14 @@ pub fn invert_f32(bits0: u32, bits1: u32) {
     assert_eq!(s, sample_to_f32(basu_owen::invert(p)));
 }
 
-/// `sample_slice` is `sample` element-wise, or `LengthMismatch` leaving `out` alone.
+/// `sample_slice` is `sample` element-wise, or `LengthError` leaving `out` alone.
 pub fn sample_slice(samples: &[u32], out_len: usize) {
     let fills = [point(1 << 31, 1 << 31), point(1, u32::MAX)];
     slices::check(
         samples,
         out_len,
         fills,
-        basu_owen::sample_slice,
+        <trisample::BasuOwen as trisample::Mapping>::sample_slice,
         basu_owen::sample,
     );
 }
@@ -157,7 +157,7 @@ pub fn invert_slice(pairs: &[(u32, u32)], out_len: usize) {
         &points,
         out_len,
         [0, u32::MAX],
-        basu_owen::invert_slice,
+        <trisample::BasuOwen as trisample::Mapping>::invert_slice,
         basu_owen::invert,
     );
 }
@@ -179,16 +179,22 @@ pub fn sample_64_f64(bits: u64) {
     }
     let sum = got[0] + got[1] + got[2];
     assert!((sum - 1.0).abs() <= 2f64.powi(-51), "u = {u:?}: sum {sum}");
+    // invert_64_f64 finds the cell back: the 64-bit sample of `u`, rounded down to the
+    // f64 grid of 2^-53 below one (the level-32 cell's centroid, rounded to f64, stays
+    // inside the cell: its sides are 2^-32, far above f64's 2^-53).
+    let sample = trisample::sample_from_f64(u);
+    let expected = (sample >> 11) as f64 * 2f64.powi(-53);
+    assert_eq!(basu_owen::invert_64_f64(got), expected, "u = {u:?}");
 }
 
-/// `sample_64_slice` / `invert_64_slice` are the scalar maps, or `LengthMismatch`.
+/// `sample_64_slice` / `invert_64_slice` are the scalar maps, or `LengthError`.
 pub fn slices_64(samples: &[u64], out_len: usize) {
     let fills = [point_64(1 << 63, 1 << 63), point_64(1, u64::MAX)];
     slices::check(
         samples,
         out_len,
         fills,
-        basu_owen::sample_64_slice,
+        <trisample::BasuOwen64 as trisample::Mapping>::sample_slice,
         basu_owen::sample_64,
     );
     let points: Vec<_> = samples
@@ -199,7 +205,7 @@ pub fn slices_64(samples: &[u64], out_len: usize) {
         &points,
         out_len,
         [0, u64::MAX],
-        basu_owen::invert_64_slice,
+        <trisample::BasuOwen64 as trisample::Mapping>::invert_slice,
         basu_owen::invert_64,
     );
 }

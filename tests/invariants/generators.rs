@@ -1,10 +1,10 @@
 //! `trisample::generators`: every generator with arbitrary seeds, counts and indices.
 
-use trisample::LengthMismatch;
+use trisample::LengthError;
 use trisample::generators::pmj::{self, PmjError, Variant};
 use trisample::generators::random::{Pcg32, hash32, hash32_pair};
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
-use trisample::generators::{Generator, GeneratorError, collect_heapless};
+use trisample::generators::{Generator, GeneratorError};
 
 /// PCG32 on any seed and stream: clones replay the same stream, the iterator is
 /// `next_u32`, `from_seed` is stream `0xda3e39cb94b95bdb`, and `next_below(bound)` is
@@ -13,9 +13,10 @@ use trisample::generators::{Generator, GeneratorError, collect_heapless};
 /// `x·bound mod 2^32 < 2^32 mod bound`.
 pub fn pcg32(seed: u64, stream: u64, bounds: &[u32]) {
     let mut rng = Pcg32::new(seed, stream);
+    // from_seed takes the crate's u32 seed: the reference's default stream.
     assert_eq!(
-        Pcg32::from_seed(seed),
-        Pcg32::new(seed, 0xda3e_39cb_94b9_5bdb)
+        Pcg32::from_seed(seed as u32),
+        Pcg32::new(u64::from(seed as u32), 0xda3e_39cb_94b9_5bdb)
     );
     let mut twin = rng.clone();
     assert_eq!(rng.next_u32(), twin.next().unwrap());
@@ -80,9 +81,9 @@ pub fn hash(x: u32, other: u32, b: u32) {
 
 /// Stratified 1-D: `count` samples, sample `i` in `[⌊i·2^32/n⌋, ⌊(i+1)·2^32/n⌋)` (the
 /// first `take` checked, `count` arbitrary); `fill` gives the iterator's values.
-pub fn stratified_1d(seed: u64, count: u32, take: u8) {
+pub fn stratified_1d(seed: u32, count: u32, take: u8) {
     let n = u64::from(count);
-    let mut it = Stratified1d::new(Pcg32::from_seed(seed), count);
+    let mut it = Stratified1d::new(count, Pcg32::from_seed(seed));
     for i in 0..u64::from(take).min(n) {
         let x = u64::from(it.next().expect("count samples"));
         assert!(
@@ -95,17 +96,17 @@ pub fn stratified_1d(seed: u64, count: u32, take: u8) {
     }
     let len = usize::from(take);
     let mut out = vec![0; len];
-    Stratified1d::fill(Pcg32::from_seed(seed), &mut out).expect("a short slice");
-    let expected: Vec<u32> = Stratified1d::new(Pcg32::from_seed(seed), len as u32).collect();
+    Stratified1d::points_into(&mut out, Pcg32::from_seed(seed)).expect("a short slice");
+    let expected: Vec<u32> = Stratified1d::new(len as u32, Pcg32::from_seed(seed)).collect();
     assert_eq!(out, expected);
 }
 
 /// Stratified 2-D: `nx · ny` samples, row-major with `x` fastest, each in its grid
-/// cell; `fill` is `LengthMismatch` (nothing written) unless `out.len() = nx · ny`.
-pub fn stratified_2d(seed: u64, nx: u32, ny: u32, take: u8, out_len: u8) {
+/// cell; `fill` is `LengthError` (nothing written) unless `out.len() = nx · ny`.
+pub fn stratified_2d(seed: u32, nx: u32, ny: u32, take: u8, out_len: u8) {
     let (nxw, nyw) = (u64::from(nx), u64::from(ny));
     let cells = nxw * nyw;
-    let mut it = Stratified2d::new(Pcg32::from_seed(seed), nx, ny);
+    let mut it = Stratified2d::new(nx, ny, Pcg32::from_seed(seed));
     for k in 0..u64::from(take).min(cells) {
         let [x, y] = it.next().expect("nx·ny samples").map(u64::from);
         let (i, j) = (k % nxw, k / nxw);
@@ -126,24 +127,24 @@ pub fn stratified_2d(seed: u64, nx: u32, ny: u32, take: u8, out_len: u8) {
     let cells = (nx * ny) as usize;
     for len in [usize::from(out_len), cells] {
         let mut out = vec![[7u32; 2]; len];
-        let result = Stratified2d::fill(Pcg32::from_seed(seed), nx, ny, &mut out);
+        let result = Stratified2d::points_into(&mut out, nx, ny, Pcg32::from_seed(seed));
         if len == cells {
             assert_eq!(result, Ok(()));
-            let expected: Vec<_> = Stratified2d::new(Pcg32::from_seed(seed), nx, ny).collect();
+            let expected: Vec<_> = Stratified2d::new(nx, ny, Pcg32::from_seed(seed)).collect();
             assert_eq!(out, expected);
         } else {
-            let mismatch = LengthMismatch {
-                input: cells,
-                output: len,
+            let mismatch = LengthError {
+                needed: cells,
+                given: len,
             };
-            assert_eq!(result, Err(GeneratorError::LengthMismatch(mismatch)));
+            assert_eq!(result, Err(GeneratorError::Length(mismatch)));
             assert!(out.iter().all(|&p| p == [7, 7]));
         }
     }
 }
 
 /// The random streams are consecutive PCG32 outputs, by `fill` or by iterator.
-pub fn random_streams(seed: u64, len: u8) {
+pub fn random_streams(seed: u32, len: u8) {
     let len = usize::from(len);
     let words: Vec<u32> = Pcg32::from_seed(seed).take(2 * len).collect();
     let mut one = vec![0; len];
@@ -166,7 +167,7 @@ pub fn random_streams(seed: u64, len: u8) {
 /// pmj02 / pmj02bn with any length and scratch size: the documented errors (nothing
 /// written), else every power-of-two prefix of `2^m` points is a (0, m, 2)-net, the
 /// iterator gives the same points, and `toroidal_d2` is the exact shorter-way distance.
-pub fn pmj(bn: bool, seed: u64, len: u16, scratch_len: u32) {
+pub fn pmj(bn: bool, seed: u32, len: u16, scratch_len: u32) {
     let variant = if bn { Variant::Pmj02Bn } else { Variant::Pmj02 };
     let len = usize::from(len) % 1025;
     let needed = pmj::scratch_words(len, variant);
@@ -180,9 +181,9 @@ pub fn pmj(bn: bool, seed: u64, len: u16, scratch_len: u32) {
     };
     let mut out = vec![[9u32; 2]; len];
     let mut scratch = vec![0u32; scratch_len];
-    match pmj::fill(variant, seed, &mut out, &mut scratch) {
+    match pmj::points_into(&mut out, &mut scratch, variant, seed) {
         Err(PmjError::UnsupportedCount(n)) => assert_eq!((n, supported), (len, false)),
-        Err(PmjError::ScratchTooSmall { needed: n, given }) => {
+        Err(PmjError::Length(LengthError { needed: n, given })) => {
             assert!(supported && given < needed);
             assert_eq!((n, given), (needed, scratch_len));
         }
@@ -195,7 +196,7 @@ pub fn pmj(bn: bool, seed: u64, len: u16, scratch_len: u32) {
             }
             let mut again = vec![[0u32; 2]; len];
             let mut scratch = vec![0u32; needed];
-            let mut it = pmj::Pmj02Iter::new(variant, seed, &mut again, &mut scratch).expect("ok");
+            let mut it = pmj::Pmj02Iter::new(&mut again, &mut scratch, variant, seed).expect("ok");
             let mut yielded = Vec::new();
             for p in it.by_ref() {
                 yielded.push(p);
@@ -237,13 +238,20 @@ pub fn toroidal(a: [u32; 2], b: [u32; 2]) {
     assert_eq!(pmj::toroidal_d2(a, b), pmj::toroidal_d2(b, a));
 }
 
-/// `collect_heapless::<_, N>` is `Ok` with every item iff there are at most `N`.
+/// `collect_heapless::<N>` is `Ok` with every item iff there are at most `N`, and a
+/// length error naming `N + 1` and `N` otherwise.
 pub fn collect(items: &[u32]) {
-    let got = collect_heapless::<_, 8>(items.iter().copied());
+    let got = items.iter().copied().collect_heapless::<8>();
     if items.len() <= 8 {
         assert_eq!(got.expect("fits").as_slice(), items);
     } else {
-        assert_eq!(got, Err(GeneratorError::CapacityExceeded));
+        assert_eq!(
+            got,
+            Err(GeneratorError::Length(LengthError {
+                needed: 9,
+                given: 8
+            }))
+        );
     }
 }
 
@@ -314,7 +322,7 @@ pub fn lattice(count: u32) {
             .unwrap_or(super::barycentric::point(1, 1));
         points.len()
     ];
-    RotatedLattice::fill(&mut out).expect("supported count");
+    RotatedLattice::points_into(&mut out).expect("supported count");
     assert_eq!(out, points);
 }
 
@@ -322,9 +330,9 @@ pub fn lattice(count: u32) {
 /// stratified set of `count` points): `fill` is `Ok` exactly when the buffer is no
 /// longer than what is left, and writes the iterator's points in order (the ones it
 /// had on error); `collect_heapless::<8>` is `Ok` with every point iff `count ≤ 8`.
-pub fn generator_shape(seed: u64, count: u8, out_len: u8) {
+pub fn generator_shape(seed: u32, count: u8, out_len: u8) {
     let (count, out_len) = (u32::from(count % 17), usize::from(out_len % 20));
-    let make = || Stratified1d::new(Pcg32::from_seed(seed), count);
+    let make = || Stratified1d::new(count, Pcg32::from_seed(seed));
     let all: Vec<u32> = make().collect();
     assert_eq!(all.len(), count as usize);
     let mut out = vec![u32::MAX; out_len];
@@ -332,11 +340,22 @@ pub fn generator_shape(seed: u64, count: u8, out_len: u8) {
     let n = out_len.min(all.len());
     assert_eq!(result.is_ok(), out_len <= all.len(), "{count} {out_len}");
     if result.is_err() {
-        assert_eq!(result, Err(GeneratorError::IndexOverflow));
+        assert_eq!(
+            result,
+            Err(GeneratorError::Ended {
+                produced: all.len()
+            })
+        );
     }
     assert_eq!(out[..n], all[..n]);
     match make().collect_heapless::<8>() {
         Ok(v) => assert_eq!(v.as_slice(), all.as_slice()),
-        Err(e) => assert!(count > 8 && e == GeneratorError::CapacityExceeded),
+        Err(e) => assert!(
+            count > 8
+                && e == GeneratorError::Length(LengthError {
+                    needed: 9,
+                    given: 8
+                })
+        ),
     }
 }

@@ -52,7 +52,7 @@ pub fn invert_f32(bits: [u32; 3]) {
     assert!(u.iter().all(|&x| (0.0..1.0).contains(&x)), "{b:?} -> {u:?}");
 }
 
-/// The slice forms are the scalar maps, or `LengthMismatch` leaving `out` alone.
+/// The slice forms are the scalar maps, or `LengthError` leaving `out` alone.
 pub fn slices(samples: &[(u32, u32)], out_len: usize) {
     let samples: Vec<[u32; 2]> = samples.iter().map(|&(a, b)| [a, b]).collect();
     let edge = [point(1 << 31, 1 << 31), point(u32::MAX, 1)];
@@ -60,7 +60,7 @@ pub fn slices(samples: &[(u32, u32)], out_len: usize) {
         &samples,
         out_len,
         edge,
-        low_distortion::sample_slice,
+        <trisample::LowDistortion as trisample::Mapping>::sample_slice,
         low_distortion::sample,
     );
     let points: Vec<Barycentric> = samples.iter().map(|&[a, b]| point(a, b)).collect();
@@ -69,7 +69,7 @@ pub fn slices(samples: &[(u32, u32)], out_len: usize) {
         &points,
         out_len,
         fills,
-        low_distortion::invert_slice,
+        <trisample::LowDistortion as trisample::Mapping>::invert_slice,
         low_distortion::invert,
     );
 }

@@ -5,7 +5,7 @@
 //! with each count within one of `n·q_i/2^63`.
 
 use trisample::mesh::{self, Mesh, MeshError, MeshSample, Vertex};
-use trisample::{LengthMismatch, basu_owen};
+use trisample::{LengthError, basu_owen};
 
 /// The first documented error for this mesh, by a plain loop; `None` when it is
 /// accepted, as far as the structure goes (zero area is judged by `exact_zero`).
@@ -19,10 +19,10 @@ fn expected_error<V: Copy>(
         return Some(MeshError::Empty);
     }
     if table_len < indices.len() {
-        return Some(MeshError::BufferTooSmall {
-            needed: indices.len() as u64,
-            len: table_len,
-        });
+        return Some(MeshError::Length(trisample::LengthError {
+            needed: indices.len(),
+            given: table_len,
+        }));
     }
     for (i, tri) in indices.iter().enumerate() {
         for &k in tri {
@@ -101,9 +101,9 @@ fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug>(
     let mut short = vec![m.sample(0); samples.len() + 1];
     assert_eq!(
         m.sample_slice(samples, &mut short),
-        Err(LengthMismatch {
-            input: samples.len(),
-            output: samples.len() + 1
+        Err(LengthError {
+            needed: samples.len(),
+            given: samples.len() + 1
         })
     );
     // Apportionment.
@@ -126,7 +126,7 @@ fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug>(
         let mut few = vec![0; t - 1];
         assert!(matches!(
             m.apportion(n, &mut few),
-            Err(MeshError::BufferTooSmall { .. })
+            Err(MeshError::Length(_))
         ));
     }
     let mut points = vec![m.sample(0); n as usize];
@@ -154,7 +154,7 @@ fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug>(
         let mut small: Vec<MeshSample<V>> = vec![m.sample(0); n as usize - 1];
         assert!(matches!(
             m.sample_exact(n, 0, &mut counts2, &mut small),
-            Err(MeshError::BufferTooSmall { .. })
+            Err(MeshError::Length(_))
         ));
     }
 }

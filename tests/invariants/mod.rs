@@ -22,5 +22,5 @@ pub mod sample_format;
 pub mod sequences;
 pub mod slices;
 pub mod spherical;
-pub mod uniform;
+pub mod square_root;
 pub mod vertices;

@@ -1,6 +1,7 @@
 //! Radical inverses, scrambles, Sobol' and the `Sequence` adapters, with arbitrary
 //! indices, seeds and counts.
 
+use trisample::LengthError;
 use trisample::generators::radical_inverse::{
     VanDerCorput2, VanDerCorput4, invert_van_der_corput_base2, invert_van_der_corput_base4,
     van_der_corput_base2, van_der_corput_base4,
@@ -10,7 +11,7 @@ use trisample::generators::scramble::{
     Randomization, cranley_patterson, digit_xor, owen_base2, owen_base4,
 };
 use trisample::generators::sobol::{Sobol02, sobol_dimension1, sobol02};
-use trisample::generators::{GeneratorError, Sequence, collect_heapless};
+use trisample::generators::{Generator, GeneratorError, Sequence};
 
 /// The radical inverse in base `2^digit_bits` the slow way: peel digits off `i`.
 fn radical_inverse_plain(mut i: u32, digit_bits: u32) -> u32 {
@@ -106,7 +107,8 @@ pub fn sobol_net(block: u32, m: u32, randomization: Randomization) {
     let seq = Sobol02::randomized(randomization);
     let start = block & (u32::MAX << m);
     let mut out = vec![[0u32; 2]; 1 << m];
-    seq.fill(start, &mut out).expect("an aligned block fits");
+    seq.points_from(start, &mut out)
+        .expect("an aligned block fits");
     let kind_keeps_nets = matches!(
         randomization,
         Randomization::None | Randomization::Xor(_) | Randomization::Owen2(_)
@@ -129,7 +131,7 @@ pub fn sobol_net(block: u32, m: u32, randomization: Randomization) {
 
 /// The `Sequence` adapters on any sequence, start and length: `fill` is `point` over
 /// the range or `IndexOverflow` (nothing written) when it runs past `u32::MAX`;
-/// `points_at` is `point` per index or `LengthMismatch`; `iter_from` counts exactly to
+/// `points_at` is `point` per index or `LengthError`; `iter_from` counts exactly to
 /// the end; `first::<8>` is `CapacityExceeded` past 8.
 pub fn sequence<S: Sequence>(seq: S, start: u32, len: usize, indices: &[u32], out_len: usize)
 where
@@ -138,7 +140,7 @@ where
     let len = len % 64;
     let sentinel = seq.point(start.wrapping_sub(1));
     let mut out = vec![sentinel; len];
-    match seq.fill(start, &mut out) {
+    match seq.points_from(start, &mut out) {
         Ok(()) => {
             assert!(u64::from(start) + len as u64 <= 1 << 32);
             for (k, p) in out.iter().enumerate() {
@@ -168,23 +170,37 @@ where
         |i, o| seq.points_at(i, o),
         |i| seq.point(i),
     );
-    let count = len as u32;
-    match seq.first::<8>(count) {
+    match seq.iter_from(0).take(len).collect_heapless::<8>() {
         Ok(v) => {
-            assert!(count <= 8);
+            assert!(len <= 8);
             assert_eq!(
                 v.as_slice(),
                 &seq.iter_from(0).take(len).collect::<Vec<_>>()[..]
             );
         }
-        Err(e) => assert_eq!((e, count > 8), (GeneratorError::CapacityExceeded, true)),
+        Err(e) => assert_eq!(
+            (e, len > 8),
+            (
+                GeneratorError::Length(LengthError {
+                    needed: 9,
+                    given: 8
+                }),
+                true
+            )
+        ),
     }
     assert_eq!(
-        collect_heapless::<_, 4>(seq.iter_from(start).take(len)).map(|v| v.len()),
+        seq.iter_from(start)
+            .take(len)
+            .collect_heapless::<4>()
+            .map(|v| v.len()),
         if taken.len() <= 4 {
             Ok(taken.len())
         } else {
-            Err(GeneratorError::CapacityExceeded)
+            Err(GeneratorError::Length(LengthError {
+                needed: 5,
+                given: 4,
+            }))
         }
     );
 }

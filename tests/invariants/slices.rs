@@ -1,7 +1,7 @@
 //! Slice forms: on equal lengths exactly the scalar results; on different lengths
-//! `LengthMismatch` with both lengths and the output untouched.
+//! `LengthError` with both lengths and the output untouched.
 
-use trisample::LengthMismatch;
+use trisample::LengthError;
 
 /// Runs `batch(input, out)` on an output of `out_len` elements prefilled with each of
 /// two different `fills` (so an output that happens to equal one fill cannot hide a
@@ -10,7 +10,7 @@ pub fn check<I: Copy + core::fmt::Debug, O: Copy + PartialEq + core::fmt::Debug>
     input: &[I],
     out_len: usize,
     fills: [O; 2],
-    batch: impl Fn(&[I], &mut [O]) -> Result<(), LengthMismatch>,
+    batch: impl Fn(&[I], &mut [O]) -> Result<(), LengthError>,
     scalar: impl Fn(I) -> O,
 ) {
     assert_ne!(fills[0], fills[1]);
@@ -23,9 +23,9 @@ pub fn check<I: Copy + core::fmt::Debug, O: Copy + PartialEq + core::fmt::Debug>
                 assert_eq!(*o, scalar(i), "input {i:?}");
             }
         } else {
-            let expected = LengthMismatch {
-                input: input.len(),
-                output: out_len,
+            let expected = LengthError {
+                needed: input.len(),
+                given: out_len,
             };
             assert_eq!(result, Err(expected));
             assert!(out.iter().all(|o| *o == fill), "output written on mismatch");

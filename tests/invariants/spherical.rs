@@ -178,12 +178,13 @@ pub fn grid_scan(t: &SphericalTriangle, k: u32) -> f64 {
 /// hemisphere fallback, at most `f32::MAX`).
 pub fn triangle(v: [[u32; 3]; 3], u: [u32; 2], s: u32, w: [u32; 3]) {
     let [a, b, c] = v.map(|p| p.map(f32::from_bits));
-    let result = SphericalTriangle::new(a, b, c);
+    let result = SphericalTriangle::new([a, b, c]);
     let finite = [a, b, c].iter().flatten().all(|x| x.is_finite());
     let zero = [a, b, c].iter().any(|p| p.iter().all(|&x| x == 0.0));
     let t = match result {
         Err(SphericalTriangleError::NonFinite) => return assert!(!finite),
         Err(SphericalTriangleError::ZeroLength) => return assert!(finite && zero),
+        Err(e) => panic!("undocumented error {e:?}"),
         Ok(t) => t,
     };
     assert!(finite && !zero);
@@ -229,10 +230,10 @@ fn assert_inverse(u: [f32; 2]) {
     assert!(u.iter().all(|x| (0.0..1.0).contains(x)), "inverse {u:?}");
 }
 
-/// The slice forms on one triangle are the scalar maps, or `LengthMismatch`.
+/// The slice forms on one triangle are the scalar maps, or `LengthError`.
 pub fn slices(v: [[u32; 3]; 3], samples: &[u32], out_len: usize) {
     let [a, b, c] = v.map(|p| p.map(f32::from_bits));
-    let Ok(t) = SphericalTriangle::new(a, b, c) else {
+    let Ok(t) = SphericalTriangle::new([a, b, c]) else {
         return;
     };
     let pairs: Vec<[f32; 2]> = samples

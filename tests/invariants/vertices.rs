@@ -61,7 +61,7 @@ pub fn point_f32<const N: usize>(b: [u32; 3], triangle: [[u32; N]; 3]) {
     }
 }
 
-/// The slice forms are the scalar maps on one triangle, or `LengthMismatch`.
+/// The slice forms are the scalar maps on one triangle, or `LengthError`.
 pub fn slices(pairs: &[(u32, u32)], out_len: usize, triangle: [[i32; 2]; 3], f: [[u32; 2]; 3]) {
     let points: Vec<Barycentric> = pairs.iter().map(|&(x, y)| point(x, y)).collect();
     let fills = [[i32::MIN; 2], [7; 2]];
@@ -98,6 +98,7 @@ pub fn world_triangle(v: [[u32; 3]; 3], u: u32, pair: [u32; 2], p: [u32; 3]) {
     let finite = v.iter().flatten().all(|x| x.is_finite());
     let t = match Triangle::new(v) {
         Err(TriangleError::NonFinite) => return assert!(!finite),
+        Err(e) => panic!("undocumented error {e:?}"),
         Ok(t) => t,
     };
     assert!(finite);

@@ -42,7 +42,7 @@ pub fn cell_counts(k: u32, points: impl Iterator<Item = Barycentric>) -> Vec<u64
 /// Chi-square check of `map` fed with independent PCG32 pairs: for `k = 3..=6`, `64`
 /// expected points per cell, statistic below the `p = 10^-3` quantile. Returns the
 /// statistics for the report.
-pub fn assert_uniform_over_cells(seed: u64, map: impl Fn([u32; 2]) -> Barycentric) -> Vec<f64> {
+pub fn assert_uniform_over_cells(seed: u32, map: impl Fn([u32; 2]) -> Barycentric) -> Vec<f64> {
     let mut rng = Pcg32::from_seed(seed);
     let mut stats = Vec::new();
     for k in 3..=6u32 {
@@ -61,7 +61,7 @@ pub fn assert_uniform_over_cells(seed: u64, map: impl Fn([u32; 2]) -> Barycentri
 }
 
 /// Seeded `u32` pairs with the edges of the square mixed in.
-pub fn sample_pairs(seed: u64, n: usize) -> Vec<[u32; 2]> {
+pub fn sample_pairs(seed: u32, n: usize) -> Vec<[u32; 2]> {
     let mut rng = Pcg32::from_seed(seed);
     let edges = [0, 1, 2, 0x7FFF_FFFF, 0x8000_0000, u32::MAX - 1, u32::MAX];
     let mut v: Vec<[u32; 2]> = edges

@@ -346,11 +346,11 @@ fn run_case(c: &Case) -> Ran {
                 .map(|t| t.parse::<f32>())
                 .collect::<Result<Vec<f32>, _>>()
             {
-                let r = SphericalTriangle::new(
+                let r = SphericalTriangle::new([
                     [v[0], v[1], v[2]],
                     [v[3], v[4], v[5]],
                     [v[6], v[7], v[8]],
-                );
+                ]);
                 assert_eq!(r.err(), Some(crate_error), "{}: the crate's error", c.id);
             }
             Ran::Applied

@@ -6,7 +6,7 @@ mod common;
 use common::run_sample_tool as run;
 use std::process::Output;
 use trisample::spherical::SphericalTriangle;
-use trisample::{Barycentric, low_distortion, sample_to_f32, uniform};
+use trisample::{Barycentric, low_distortion, sample_to_f32, square_root};
 
 fn stdout(o: &Output) -> String {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -30,8 +30,8 @@ fn planar_maps_print_exact_decimals_and_invert_back() {
     for (name, sample, invert) in [
         (
             "uniform",
-            uniform::sample as fn([u32; 2]) -> Barycentric,
-            uniform::invert as fn(Barycentric) -> [u32; 2],
+            square_root::sample as fn([u32; 2]) -> Barycentric,
+            square_root::invert as fn(Barycentric) -> [u32; 2],
         ),
         (
             "low-distortion",
@@ -66,7 +66,7 @@ const TRI: &str = "1 0 0 0 2 0 0 0 3";
 
 #[test]
 fn spherical_maps_print_unit_directions_that_parse_back_exactly() {
-    let t = SphericalTriangle::new([1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]).unwrap();
+    let t = SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]]).unwrap();
     let out = stdout(&run(&["map", "spherical", "--tri", TRI], PAIRS));
     let mut dirs = String::new();
     for (line, input) in out.lines().zip(PAIRS.lines()) {

@@ -18,7 +18,9 @@ use trisample::generators::pmj::{self, Variant};
 use trisample::generators::random::Pcg32;
 use trisample::generators::sobol::Sobol02;
 use trisample::spherical::SphericalTriangle;
-use trisample::{Barycentric, Barycentric64, basu_owen, low_distortion, sample_to_f32, uniform};
+use trisample::{
+    Barycentric, Barycentric64, basu_owen, low_distortion, sample_to_f32, square_root,
+};
 
 /// Samples per batch: small enough to stay in L1 (4096 · 12 bytes of output).
 pub const N: usize = 4096;
@@ -62,7 +64,7 @@ impl Inputs {
             points_64,
             u32_pairs,
             f32_pairs,
-            octant: SphericalTriangle::new([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0])
+            octant: SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
                 .expect("the octant is a valid spherical triangle"),
         }
     }
@@ -125,13 +127,7 @@ fn slice_loop<I: Copy, O>(input: &[I], out: &mut [O], f: impl Fn(I) -> O) {
 }
 
 fn pmj_fill(variant: Variant, count: usize, o: &mut Outputs) {
-    pmj::fill(
-        variant,
-        u64::from(SEED),
-        &mut o.u32_pairs[..count],
-        &mut o.scratch,
-    )
-    .unwrap();
+    pmj::points_into(&mut o.u32_pairs[..count], &mut o.scratch, variant, SEED).unwrap();
 }
 
 /// `f(black_box(x))` for every input: one call per sample, no cross-call vectorization.
@@ -170,8 +166,8 @@ cases! {
         |i, o| slice_loop(&i.f32_pairs, &mut o.f32x3, ports::plain_std_sqrt_f32);
     basu_owen_sample, "basu_owen::sample (scalar)", N,
         |i, o| scalar(&i.u32s, &mut o.bary, basu_owen::sample);
-    basu_owen_sample_slice, "basu_owen::sample_slice", N,
-        |i, o| basu_owen::sample_slice(&i.u32s, &mut o.bary).unwrap();
+    basu_owen_sample_slice, "<trisample::BasuOwen as trisample::Mapping>::sample_slice", N,
+        |i, o| <trisample::BasuOwen as trisample::Mapping>::sample_slice(&i.u32s, &mut o.bary).unwrap();
     basu_owen_sample_slice_soa, "basu_owen::sample_slice_soa (three u32 arrays, no AoS interleave)", N,
         |i, o| {
             let [b0, b1, b2] = &mut o.soa;
@@ -185,28 +181,28 @@ cases! {
         |i, o| basu_owen::sample_f32_slice(&i.f32s, &mut o.f32x3).unwrap();
     basu_owen_invert, "basu_owen::invert (scalar)", N,
         |i, o| scalar(&i.points, &mut o.u32s, basu_owen::invert);
-    basu_owen_invert_slice, "basu_owen::invert_slice", N,
-        |i, o| basu_owen::invert_slice(&i.points, &mut o.u32s).unwrap();
+    basu_owen_invert_slice, "<trisample::BasuOwen as trisample::Mapping>::invert_slice", N,
+        |i, o| <trisample::BasuOwen as trisample::Mapping>::invert_slice(&i.points, &mut o.u32s).unwrap();
     basu_owen_sample_64, "basu_owen::sample_64 (scalar)", N,
         |i, o| scalar(&i.u64s, &mut o.bary_64, basu_owen::sample_64);
-    basu_owen_sample_64_slice, "basu_owen::sample_64_slice", N,
-        |i, o| basu_owen::sample_64_slice(&i.u64s, &mut o.bary_64).unwrap();
+    basu_owen_sample_64_slice, "<trisample::BasuOwen64 as trisample::Mapping>::sample_slice", N,
+        |i, o| <trisample::BasuOwen64 as trisample::Mapping>::sample_slice(&i.u64s, &mut o.bary_64).unwrap();
     basu_owen_invert_64, "basu_owen::invert_64 (scalar)", N,
         |i, o| scalar(&i.points_64, &mut o.u64s, basu_owen::invert_64);
-    basu_owen_invert_64_slice, "basu_owen::invert_64_slice", N,
-        |i, o| basu_owen::invert_64_slice(&i.points_64, &mut o.u64s).unwrap();
-    uniform_sample, "uniform::sample, fixed point (scalar)", N,
-        |i, o| scalar(&i.u32_pairs, &mut o.bary, uniform::sample);
-    uniform_sample_slice, "uniform::sample_slice, fixed point", N,
-        |i, o| uniform::sample_slice(&i.u32_pairs, &mut o.bary).unwrap();
-    uniform_sample_f32, "uniform::sample_f32, traditional sqrt (scalar)", N,
-        |i, o| scalar(&i.f32_pairs, &mut o.f32x3, uniform::sample_f32);
-    uniform_sample_f32_loop, "crate's own uniform::sample_f32 (std sqrt: lab enables the std feature) over a slice (plain loop)", N,
-        |i, o| slice_loop(&i.f32_pairs, &mut o.f32x3, uniform::sample_f32);
+    basu_owen_invert_64_slice, "<trisample::BasuOwen64 as trisample::Mapping>::invert_slice", N,
+        |i, o| <trisample::BasuOwen64 as trisample::Mapping>::invert_slice(&i.points_64, &mut o.u64s).unwrap();
+    uniform_sample, "square_root::sample, fixed point (scalar)", N,
+        |i, o| scalar(&i.u32_pairs, &mut o.bary, square_root::sample);
+    uniform_sample_slice, "<trisample::SquareRoot as trisample::Mapping>::sample_slice, fixed point", N,
+        |i, o| <trisample::SquareRoot as trisample::Mapping>::sample_slice(&i.u32_pairs, &mut o.bary).unwrap();
+    uniform_sample_f32, "square_root::sample_f32, traditional sqrt (scalar)", N,
+        |i, o| scalar(&i.f32_pairs, &mut o.f32x3, square_root::sample_f32);
+    uniform_sample_f32_loop, "crate's own square_root::sample_f32 (std sqrt: lab enables the std feature) over a slice (plain loop)", N,
+        |i, o| slice_loop(&i.f32_pairs, &mut o.f32x3, square_root::sample_f32);
     low_distortion_sample, "low_distortion::sample, fixed point (scalar)", N,
         |i, o| scalar(&i.u32_pairs, &mut o.bary, low_distortion::sample);
-    low_distortion_sample_slice, "low_distortion::sample_slice", N,
-        |i, o| low_distortion::sample_slice(&i.u32_pairs, &mut o.bary).unwrap();
+    low_distortion_sample_slice, "<trisample::LowDistortion as trisample::Mapping>::sample_slice", N,
+        |i, o| <trisample::LowDistortion as trisample::Mapping>::sample_slice(&i.u32_pairs, &mut o.bary).unwrap();
     low_distortion_sample_f32, "low_distortion::sample_f32 (scalar)", N,
         |i, o| scalar(&i.f32_pairs, &mut o.f32x3, low_distortion::sample_f32);
     low_distortion_sample_f32_loop, "low_distortion::sample_f32 over a slice (plain loop)", N,
@@ -220,7 +216,7 @@ cases! {
     spherical_basu_owen_slice, "spherical: sample_basu_owen_slice", N,
         |i, o| i.octant.sample_basu_owen_slice(&i.u32s, &mut o.f32x3).unwrap();
     sobol02_owen_fill, "Sobol02::owen(seed).fill: 2-D Owen-scrambled Sobol', u32", N,
-        |_i, o| Sobol02::owen(black_box(SEED)).fill(0, &mut o.u32_pairs[..N]).unwrap();
+        |_i, o| Sobol02::owen(black_box(SEED)).points_from(0, &mut o.u32_pairs[..N]).unwrap();
     sobol_burley_2d, "PEER sobol_burley::sample, dims 0 and 1, f32", N,
         |_i, o| {
             let seed = black_box(SEED);
@@ -272,7 +268,9 @@ pub fn check_point_sets() -> Vec<String> {
             report(&format!("trisample {label} {count}"), &o.u32_pairs[..count]);
         }
     }
-    Sobol02::owen(SEED).fill(0, &mut o.u32_pairs[..N]).unwrap();
+    Sobol02::owen(SEED)
+        .points_from(0, &mut o.u32_pairs[..N])
+        .unwrap();
     report("trisample Sobol02::owen 4096", &o.u32_pairs[..N]);
     openqmc::stochastic::stochastic_pmj_init(BIG, &mut o.qmc_table);
     let qmc: Vec<[u32; 2]> = o.qmc_table.iter().map(|r| [r[0], r[1]]).collect();
@@ -299,12 +297,12 @@ pub fn check_ports(inputs: &Inputs) {
     }
 }
 
-/// The BASELINEs compute the crate's traditional map: equal to `uniform::sample_f32`
+/// The BASELINEs compute the crate's traditional map: equal to `square_root::sample_f32`
 /// (libm's `sqrtf` and std's `sqrt` are both correctly rounded; the inputs are already in
 /// `[0, 1)`, so the crate's clamps change nothing).
 fn check_baselines(inputs: &Inputs) {
     for (&u, &f) in inputs.u32_pairs.iter().zip(&inputs.f32_pairs) {
-        let ours = uniform::sample_f32(f);
+        let ours = square_root::sample_f32(f);
         assert_eq!(ports::plain_std_sqrt_u32(u), ours, "u32 baseline at {u:?}");
         assert_eq!(ports::plain_std_sqrt_f32(f), ours, "f32 baseline at {f:?}");
     }

@@ -77,7 +77,7 @@ pub fn plain_std_sqrt_u32(u: [u32; 2]) -> [f32; 3] {
 
 /// BASELINE (not a port, not library code): the same traditional map from two `f32`
 /// samples already in `[0, 1)`, with std's `f32::sqrt` and no clamping (what the
-/// crate's own `uniform::sample_f32` computes, minus its clamps and with std's sqrt
+/// crate's own `square_root::sample_f32` computes, minus its clamps and with std's sqrt
 /// instead of `libm::sqrtf`).
 #[inline(always)]
 pub fn plain_std_sqrt_f32(u: [f32; 2]) -> [f32; 3] {

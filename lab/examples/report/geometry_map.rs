@@ -89,7 +89,7 @@ pub fn run(reps: usize, threads: usize) -> Map {
         .map(|s| {
             let mut t = vec![[0u32; 2]; max_n];
             let mut scratch = vec![0u32; pmj::scratch_words(max_n, Variant::Pmj02Bn)];
-            Pmj02BnSampler::fill_tables(0x7ab1e + s, 1, &mut t, &mut scratch)
+            Pmj02BnSampler::tables_into(&mut t, &mut scratch, 1, 0x7ab1e + s as u32)
                 .expect("a power-of-two table");
             t
         })
@@ -123,11 +123,12 @@ pub fn run(reps: usize, threads: usize) -> Map {
             let pbrt = est(&mut sampler
                 .pixel_2d(pixel, 2)
                 .map(|u| square_root::sample(u).to_f64()));
-            pmj::fill(
-                Variant::Pmj02Bn,
-                u64::from(h) << 20 | rep as u64,
+            pmj::points_into(
                 &mut fresh,
                 &mut scratch,
+                Variant::Pmj02Bn,
+                // The crate's u32 seed (0.2): fold what was a 64-bit seed.
+                hash32_pair(h, rep as u32),
             )
             .expect("a power-of-two count");
             let fr = est(&mut fresh.iter().map(|&u| square_root::sample(u).to_f64()));

@@ -16,7 +16,7 @@ use trisample::generators::scramble::Randomization;
 use trisample::generators::sobol::Sobol02;
 use trisample::generators::{Sequence, stratified};
 use trisample::spherical::SphericalTriangle;
-use trisample::{basu_owen, low_distortion, sample_to_f32, uniform};
+use trisample::{basu_owen, low_distortion, sample_to_f32, square_root};
 
 /// Which randomization of a point set to draw: `seed` tells independent replicates
 /// apart; `pixel` is where a per-pixel table (the blue-noise tile) is read.
@@ -97,8 +97,8 @@ pub struct Mapping {
 pub const MAPPINGS: &[Mapping] = &[
     Mapping {
         name: "traditional",
-        about: "trisample::uniform::sample (the seed's sqrt map: b0 = 1 - sqrt(u0), b1 = u1 sqrt(u0))",
-        map: Map::Two(uniform::sample),
+        about: "trisample::square_root::sample (the seed's sqrt map: b0 = 1 - sqrt(u0), b1 = u1 sqrt(u0))",
+        map: Map::Two(square_root::sample),
     },
     Mapping {
         name: "low-distortion",
@@ -171,7 +171,7 @@ pub const GENERATORS: &[Generator] = &[
     },
     Generator {
         name: "pmj02bn",
-        about: "pmj02bn, a new sequence per seed (pmj::fill, Variant::Pmj02Bn)",
+        about: "pmj02bn, a new sequence per seed (pmj::points_into, Variant::Pmj02Bn)",
         gen_fn: Gen::Two(pmj02bn),
         randomized: true,
         studies: true,
@@ -267,7 +267,7 @@ fn vdc2_owen2(r: Rand, n: usize, out: &mut Vec<u32>) {
 fn stratified_1d(r: Rand, n: usize, out: &mut Vec<u32>) {
     out.clear();
     out.resize(n, 0);
-    stratified::Stratified1d::fill(r.rng(), out).expect("a Vec of n samples has length n");
+    stratified::Stratified1d::points_into(out, r.rng()).expect("a Vec of n samples has length n");
 }
 
 fn random_1d(r: Rand, n: usize, out: &mut Vec<u32>) {
@@ -286,7 +286,7 @@ fn pmj(variant: Variant, r: Rand, n: usize, out: &mut Vec<[u32; 2]>) {
     out.clear();
     out.resize(n, [0, 0]);
     let mut scratch = vec![0u32; pmj::scratch_words(n, variant)];
-    pmj::fill(variant, r.seed, out, &mut scratch)
+    pmj::points_into(out, &mut scratch, variant, r.seed32())
         .expect("pmj02 counts here are powers of two up to 65536");
 }
 
@@ -311,7 +311,7 @@ fn stratified_2d(r: Rand, n: usize, out: &mut Vec<[u32; 2]>) {
     let k = side(n);
     out.clear();
     out.resize((k * k) as usize, [0, 0]);
-    stratified::Stratified2d::fill(r.rng(), k, k, out).expect("the Vec holds k x k samples");
+    stratified::Stratified2d::points_into(out, k, k, r.rng()).expect("the Vec holds k x k samples");
     out.truncate(n);
 }
 

@@ -356,7 +356,7 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
         .map(|rep| {
             let mut t = vec![[0u32; 2]; SETS * max_spp];
             let mut scratch = vec![0u32; pmj::scratch_words(max_spp, Variant::Pmj02Bn)];
-            Pmj02BnSampler::fill_tables(0x5eed_0000 + 16 * rep as u64, SETS, &mut t, &mut scratch)
+            Pmj02BnSampler::tables_into(&mut t, &mut scratch, SETS, 0x5eed_0000 + 16 * rep as u32)
                 .expect("power-of-two spp");
             t
         })
@@ -426,16 +426,16 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
                         .fill(buf)
                         .expect("spp <= table length");
                 } else {
-                    let seed = u64::from(hash32_pair(i as u32, (rep * 64 + si) as u32)) << 8
-                        | (d as u64) << 4
-                        | 1;
-                    pmj::fill(Variant::Pmj02Bn, seed, &mut net, &mut scratch)
+                    // The crate's u32 seed (0.2): the pixel, repetition, sample set
+                    // and dimension hashed together (was a 64-bit concatenation).
+                    let seed = hash32_pair(hash32_pair(i as u32, (rep * 64 + si) as u32), d as u32);
+                    pmj::points_into(&mut net, &mut scratch, Variant::Pmj02Bn, seed)
                         .expect("power-of-two spp");
                     // Point k of two independently randomized nets still share structure
                     // (their strata follow k's bits), which correlates the pixel position
                     // with the light sample; a per-pixel, per-dimension shuffle of the
                     // order keeps each set and removes that.
-                    let order = seed as u32 ^ (seed >> 32) as u32;
+                    let order = hash32_pair(seed, 0x5eed);
                     for (k, b) in buf.iter_mut().enumerate() {
                         *b = net[permutation_element(k as u32, n as u32, order) as usize];
                     }

@@ -54,7 +54,7 @@ pub fn run(
         .iter()
         .map(|&p| (p - setup.x).normalized())
         .collect::<Vec<_>>();
-    let tri = SphericalTriangle::new(dirs[0].f32(), dirs[1].f32(), dirs[2].f32())
+    let tri = SphericalTriangle::new([dirs[0].f32(), dirs[1].f32(), dirs[2].f32()])
         .map_err(std::io::Error::other)?;
     // Both samplers are uniform in solid angle away from the tiny-triangle fallback:
     // the density is 1/Ω, with Ω from the f32 vertices the library was given.

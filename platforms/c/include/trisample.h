@@ -241,7 +241,7 @@ size_t trisample_pmj_scratch_words(size_t count, uint32_t variant);
 // Nothing is written to `out` on an error found before generation starts (all but the
 // last).
 int trisample_pmj_fill(uint32_t variant,
-                       uint64_t seed,
+                       uint32_t seed,
                        uint32_t *out,
                        size_t count,
                        uint32_t *scratch,
@@ -269,7 +269,7 @@ uint32_t trisample_blue_noise_white_noise_offset(uint32_t x,
 int trisample_random_pcg32_new(uint64_t seed, uint64_t stream, struct trisample_pcg32 *out);
 
 // `*out` = the generator from `seed` on the reference default stream.
-int trisample_random_pcg32_from_seed(uint64_t seed, struct trisample_pcg32 *out);
+int trisample_random_pcg32_from_seed(uint32_t seed, struct trisample_pcg32 *out);
 
 // `*out` = the next 32 random bits of `rng`, which advances. Errors:
 // `TRISAMPLE_ERROR_NULL` / `_ALIGNMENT` (nothing advances), `TRISAMPLE_ERROR_OVERLAP`
@@ -598,7 +598,7 @@ int trisample_triangle_sample_basu_owen_slice(const struct trisample_triangle *t
 int trisample_fixed_triangle_area(const struct trisample_fixed_triangle *t, double *out);
 
 // `*out` = `1/area` in squared raw units (0 when degenerate).
-int trisample_fixed_triangle_pdf(const struct trisample_fixed_triangle *t, double *out);
+int trisample_fixed_triangle_pdf(const struct trisample_fixed_triangle *t, float *out);
 
 // `out[0..3]` = `b0·A + b1·B + b2·C` for `b[0..3]` (raw 0.32), exact and rounded once
 // to nearest (ties towards +infinity). `TRISAMPLE_ERROR_NOT_A_POINT` unless the words

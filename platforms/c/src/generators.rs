@@ -66,6 +66,8 @@ fn to_c(r: Randomization) -> trisample_randomization {
         Randomization::Xor(p) => (2, p),
         Randomization::Owen2(p) => (3, p),
         Randomization::Owen4(p) => (4, p),
+        // The crate's five kinds are all above; a new one would be a new C kind.
+        _ => (0, 0),
     };
     trisample_randomization { kind, parameter }
 }
@@ -346,7 +348,7 @@ pub extern "C" fn trisample_pmj_scratch_words(count: usize, variant: u32) -> usi
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_pmj_fill(
     variant: u32,
-    seed: u64,
+    seed: u32,
     out: *mut u32,
     count: usize,
     scratch: *mut u32,
@@ -365,10 +367,10 @@ pub unsafe extern "C" fn trisample_pmj_fill(
         // Checked against each other before either becomes a slice.
         let scratch = slice_mut(scratch, scratch_words, &[] as &[u8])?;
         let out = slice_mut(out.cast::<[u32; 2]>(), count, &*scratch)?;
-        pmj::fill(variant, seed, out, scratch).map_err(|e| match e {
+        pmj::points_into(out, scratch, variant, seed).map_err(|e| match e {
             PmjError::UnsupportedCount(_) => TRISAMPLE_ERROR_UNSUPPORTED_COUNT,
-            PmjError::ScratchTooSmall { .. } => TRISAMPLE_ERROR_SCRATCH_TOO_SMALL,
-            PmjError::NoValidStratum { .. } => TRISAMPLE_ERROR_NO_VALID_STRATUM,
+            PmjError::Length(_) => TRISAMPLE_ERROR_SCRATCH_TOO_SMALL,
+            _ => TRISAMPLE_ERROR_NO_VALID_STRATUM,
         })
     })())
 }
@@ -460,7 +462,7 @@ pub unsafe extern "C" fn trisample_random_pcg32_new(
 /// `*out` = the generator from `seed` on the reference default stream.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_random_pcg32_from_seed(
-    seed: u64,
+    seed: u32,
     out: *mut trisample_pcg32,
 ) -> c_int {
     // SAFETY: C contract; same layout (asserted above).

@@ -10,7 +10,9 @@ use core::ffi::c_int;
 
 use trisample::spherical::{SphericalTriangle, SphericalTriangleError};
 
-use crate::trisample_status::{TRISAMPLE_ERROR_NON_FINITE, TRISAMPLE_ERROR_ZERO_LENGTH};
+use crate::trisample_status::{
+    TRISAMPLE_ERROR_INVALID_ARGUMENT, TRISAMPLE_ERROR_NON_FINITE, TRISAMPLE_ERROR_ZERO_LENGTH,
+};
 use crate::{Arg, checks, get, map, pointers, put, status, trisample_status};
 
 /// The spherical triangle spanned by the directions `a`, `b`, `c` (any non-zero finite
@@ -36,9 +38,10 @@ unsafe fn spherical(
 ) -> Result<SphericalTriangle, trisample_status> {
     // SAFETY: C contract.
     let t = unsafe { get(t) }?;
-    SphericalTriangle::new(t.a, t.b, t.c).map_err(|e| match e {
+    SphericalTriangle::new([t.a, t.b, t.c]).map_err(|e| match e {
         SphericalTriangleError::NonFinite => TRISAMPLE_ERROR_NON_FINITE,
         SphericalTriangleError::ZeroLength => TRISAMPLE_ERROR_ZERO_LENGTH,
+        _ => TRISAMPLE_ERROR_INVALID_ARGUMENT,
     })
 }
 

@@ -308,7 +308,7 @@ pub unsafe extern "C" fn trisample_fixed_triangle_area(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_fixed_triangle_pdf(
     t: *const trisample_fixed_triangle,
-    out: *mut f64,
+    out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
     status((|| unsafe {

@@ -276,7 +276,7 @@ int main(void) {
   basu_owen();
   basu_owen_64();
   basu_owen_f32();
-  two_d("uniform::sample", "uniform::invert", trisample_square_root_sample,
+  two_d("square_root::sample", "square_root::invert", trisample_square_root_sample,
         trisample_square_root_invert);
   two_d("low_distortion::sample", "low_distortion::invert", trisample_low_distortion_sample,
         trisample_low_distortion_invert);

@@ -275,7 +275,7 @@ static int c_fix_area(void *const p[SLOTS], size_t n) {
 }
 static int c_fix_pdf(void *const p[SLOTS], size_t n) {
   UNUSED;
-  return trisample_fixed_triangle_pdf(FIX(0), F64(1));
+  return trisample_fixed_triangle_pdf(FIX(0), F32(1));
 }
 static int c_fix_point(void *const p[SLOTS], size_t n) {
   UNUSED;

@@ -25,7 +25,7 @@ const GOLDEN: &str = include_str!("../../../tests/golden/vectors.txt");
 /// The mappings as stand-alone symbols: one line per function measured by the size
 /// report (`probe_<module>_<function>`).
 mod probes {
-    use trisample::triangle::{low_distortion, uniform};
+    use trisample::triangle::{low_distortion, square_root};
     use trisample::{Barycentric, Barycentric64, basu_owen};
 
     macro_rules! probes {
@@ -50,8 +50,8 @@ mod probes {
         probe_basu_owen_sample_64: basu_owen::sample_64, u64 = 1 => Barycentric64;
         probe_basu_owen_invert_64: basu_owen::invert_64, Barycentric64 = basu_owen::sample_64(1) => u64;
         probe_basu_owen_sample_f32: basu_owen::sample_f32, f32 = 0.5 => [f32; 3];
-        probe_uniform_sample: uniform::sample, [u32; 2] = [1, 2] => Barycentric;
-        probe_uniform_invert: uniform::invert, Barycentric = basu_owen::sample(1) => [u32; 2];
+        probe_uniform_sample: square_root::sample, [u32; 2] = [1, 2] => Barycentric;
+        probe_uniform_invert: square_root::invert, Barycentric = basu_owen::sample(1) => [u32; 2];
         probe_low_distortion_sample: low_distortion::sample, [u32; 2] = [1, 2] => Barycentric;
         probe_low_distortion_invert: low_distortion::invert, Barycentric = basu_owen::sample(1) => [u32; 2];
     }

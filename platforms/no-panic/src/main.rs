@@ -38,15 +38,15 @@ use trisample::generators::scramble::{
 };
 use trisample::generators::sobol::{Sobol02, sobol_dimension1, sobol02};
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
-use trisample::generators::{Generator, Sequence, collect_heapless};
+use trisample::generators::{Generator, Sequence};
+use trisample::light_choice::{self, LightGeometry, TwoDimensionalSamples};
 use trisample::mesh::{self, Mesh, MeshError};
 use trisample::spherical::{SphericalTriangle, solid_angle};
-use trisample::triangle::mapping::{self, BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
+use trisample::triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
 use trisample::{
     Barycentric, Barycentric64, basu_owen, bits, low_distortion, sample_from_f32, sample_from_f64,
-    sample_to_f32, uniform, vertices,
+    sample_to_f32, square_root, vertices,
 };
-use trisample::light_choice::{self, LightGeometry, TwoDimensionalSamples};
 use trisample::{Error, FixedTriangle, Triangle, TriangleError};
 
 /// An input the optimiser knows nothing about.
@@ -78,9 +78,9 @@ fn sequence<S: Sequence>(s: S) {
     keep(s.iter_from(any(0)).next());
     keep(s.iter_from(any(0)).size_hint());
     let mut out = any([s.point(0); 8]);
-    keep(s.fill(any(0), any(&mut out[..])));
+    keep(s.points_from(any(0), any(&mut out[..])));
     keep(s.points_at(any(&[0u32; 8][..]), any(&mut out[..])));
-    keep(s.first::<8>(any(0)));
+    keep(s.iter_from(any(0)).take(any(8)).collect_heapless::<8>());
 }
 
 fn randomization() -> Randomization {
@@ -142,16 +142,17 @@ fn exercise() {
     keep(basu_owen::invert_64(p64));
     keep(basu_owen::sample_f32(any(0.0)));
     keep(basu_owen::invert_f32(any([0.0; 3])));
-    keep(basu_owen::barycentric_from_f32(any(0.0), any(0.0)));
+    keep(trisample::Barycentric::from_f32(any(0.0), any(0.0)));
     keep(basu_owen::sample_64_f64(any(0.0)));
+    keep(basu_owen::invert_64_f64(any([0.0; 3])));
     keep(basu_owen::pdf(p));
     let mut points64 = any([p64; 8]);
     let mut samples64 = any([0u64; 8]);
-    keep(basu_owen::sample_64_slice(
+    keep(<trisample::BasuOwen64 as trisample::Mapping>::sample_slice(
         any(&samples64[..]),
         any(&mut points64[..]),
     ));
-    keep(basu_owen::invert_64_slice(
+    keep(<trisample::BasuOwen64 as trisample::Mapping>::invert_slice(
         any(&points64[..]),
         any(&mut samples64[..]),
     ));
@@ -159,7 +160,7 @@ fn exercise() {
     let mut samples = any([0u32; 8]);
     let mut pairs = any([[0u32; 2]; 8]);
     let mut f3 = any([[0.0f32; 3]; 8]);
-    keep(basu_owen::sample_slice(
+    keep(<trisample::BasuOwen as trisample::Mapping>::sample_slice(
         any(&samples[..]),
         any(&mut points[..]),
     ));
@@ -172,32 +173,42 @@ fn exercise() {
         any(&samples[..]),
         [any(&mut s0[..]), any(&mut s1[..]), any(&mut s2[..])],
     ));
-    keep(basu_owen::invert_slice(
+    keep(<trisample::BasuOwen as trisample::Mapping>::invert_slice(
         any(&points[..]),
         any(&mut samples[..]),
     ));
 
-    keep(uniform::sample(any([0; 2])));
-    keep(uniform::invert(p));
-    keep(uniform::pdf(p));
-    keep(uniform::sample_f32(any([0.0; 2])));
-    keep(uniform::invert_f32(any([0.0; 3])));
-    keep(uniform::sample_slice(any(&pairs[..]), any(&mut points[..])));
-    keep(uniform::invert_slice(any(&points[..]), any(&mut pairs[..])));
+    keep(square_root::sample(any([0; 2])));
+    keep(square_root::invert(p));
+    keep(square_root::pdf(p));
+    keep(square_root::sample_f32(any([0.0; 2])));
+    keep(square_root::invert_f32(any([0.0; 3])));
+    keep(<trisample::SquareRoot as trisample::Mapping>::sample_slice(
+        any(&pairs[..]),
+        any(&mut points[..]),
+    ));
+    keep(<trisample::SquareRoot as trisample::Mapping>::invert_slice(
+        any(&points[..]),
+        any(&mut pairs[..]),
+    ));
 
     keep(low_distortion::sample(any([0; 2])));
     keep(low_distortion::invert(p));
     keep(low_distortion::pdf(p));
     keep(low_distortion::sample_f32(any([0.0; 2])));
     keep(low_distortion::invert_f32(any([0.0; 3])));
-    keep(low_distortion::sample_slice(
-        any(&pairs[..]),
-        any(&mut points[..]),
-    ));
-    keep(low_distortion::invert_slice(
-        any(&points[..]),
-        any(&mut pairs[..]),
-    ));
+    keep(
+        <trisample::LowDistortion as trisample::Mapping>::sample_slice(
+            any(&pairs[..]),
+            any(&mut points[..]),
+        ),
+    );
+    keep(
+        <trisample::LowDistortion as trisample::Mapping>::invert_slice(
+            any(&points[..]),
+            any(&mut pairs[..]),
+        ),
+    );
 
     // Points of real triangles, 2-D and 3-D.
     keep(vertices::point(p, any(&[[0i32; 2]; 3])));
@@ -234,7 +245,12 @@ fn exercise() {
         } else {
             TwoDimensionalSamples::FreshNets
         };
-        keep(light_choice::choose(&t, any([0.0; 3]), any([0.0; 3]), samples));
+        keep(light_choice::choose(
+            &t,
+            any([0.0; 3]),
+            any([0.0; 3]),
+            samples,
+        ));
         keep(LightGeometry::new(&t, any([0.0; 3]), any([0.0; 3])).choose(samples));
     }
     if let Ok(t) = Triangle::new(any([[0.0f32; 2]; 3])) {
@@ -247,15 +263,24 @@ fn exercise() {
     keep(ft.sample::<LowDistortion>(any([0; 2])));
     keep(ft.invert::<BasuOwen>(any([0; 3])));
     keep(ft.invert::<BasuOwen64>(any([0; 3])));
+    keep(ft.sample::<BasuOwen64>(any(0)));
+    keep((
+        ft.is_degenerate(),
+        ft.barycentric::<Barycentric>(any([0; 3])),
+    ));
+    keep(trisample::triangle::mapping::Point::combine_fixed(
+        any(Barycentric64::from_f64(0.5, 0.25)),
+        &any([[0i32; 3]; 3]),
+    ));
     keep(Barycentric::from_f64(any(0.0), any(0.0)));
     keep(Barycentric::from_f32(any(0.0), any(0.0)));
     keep(Barycentric64::from_f64(any(0.0), any(0.0)));
     keep((p.to_f32(), p.to_f64()));
-    keep(mapping::sample_slice::<BasuOwen>(
+    keep(<BasuOwen as trisample::Mapping>::sample_slice(
         any(&samples[..]),
         any(&mut points[..]),
     ));
-    keep(mapping::invert_slice::<SquareRoot>(
+    keep(<SquareRoot as trisample::Mapping>::invert_slice(
         any(&points[..]),
         any(&mut pairs[..]),
     ));
@@ -296,20 +321,25 @@ fn exercise() {
     sequence(VanDerCorput2::randomized(r));
     sequence(VanDerCorput4::randomized(r));
     sequence(Sobol02::randomized(r));
-    keep(collect_heapless::<u32, 4>(
-        Pcg32::from_seed(any(0)).take(any(0)),
-    ));
+    keep(
+        Pcg32::from_seed(any(0))
+            .take(any(0))
+            .collect_heapless::<4>(),
+    );
 
-    let mut s1 = Stratified1d::new(rng.clone(), any(0));
+    let mut s1 = Stratified1d::new(any(0), rng.clone());
     keep(s1.next());
-    keep(Stratified1d::fill(rng.clone(), any(&mut samples[..])));
-    let mut s2 = Stratified2d::new(rng.clone(), any(0), any(0));
-    keep(s2.next());
-    keep(Stratified2d::fill(
+    keep(Stratified1d::points_into(
+        any(&mut samples[..]),
         rng.clone(),
-        any(0),
-        any(0),
+    ));
+    let mut s2 = Stratified2d::new(any(0), any(0), rng.clone());
+    keep(s2.next());
+    keep(Stratified2d::points_into(
         any(&mut pairs[..]),
+        any(0),
+        any(0),
+        rng.clone(),
     ));
     let mut r1 = Random1d(rng.clone());
     keep(r1.next());
@@ -317,8 +347,8 @@ fn exercise() {
     let mut r2 = Random2d(rng.clone());
     keep(r2.next());
     keep(r2.fill(any(&mut pairs[..])));
-    keep(Stratified1d::new(rng.clone(), any(4)).fill(any(&mut samples[..])));
-    keep(Stratified2d::new(rng.clone(), any(2), any(2)).collect_heapless::<4>());
+    keep(Stratified1d::new(any(4), rng.clone()).fill(any(&mut samples[..])));
+    keep(Stratified2d::new(any(2), any(2), rng.clone()).collect_heapless::<4>());
     keep(
         VanDerCorput4::new()
             .iter_from(any(0))
@@ -333,35 +363,42 @@ fn exercise() {
     let mut scratch = any([0u32; 64]);
     let mut pmj_out = any([[0u32; 2]; 16]);
     keep(pmj::scratch_words(any(0), variant));
-    keep(pmj::fill(
-        variant,
-        any(0),
+    keep(pmj::points_into(
         any(&mut pmj_out[..]),
         any(&mut scratch[..]),
+        variant,
+        any(0),
     ));
-    keep(pmj::to_vec::<16>(variant, any(0), any(&mut scratch[..])));
     keep(pmj::toroidal_d2(any([0; 2]), any([0; 2])));
     if let Ok(mut it) = Pmj02Iter::new(
-        variant,
-        any(0),
         any(&mut pmj_out[..]),
         any(&mut scratch[..]),
+        variant,
+        any(0),
     ) {
         keep(it.next());
         keep(it.error());
         keep(it.points().len());
     }
 
-    keep(Pmj02BnSampler::fill_tables(
-        any(0),
-        any(2),
+    keep(Pmj02BnSampler::tables_into(
         any(&mut pmj_out[..]),
         any(&mut scratch[..]),
+        any(2),
+        any(0),
     ));
     if let Ok(sampler) = Pmj02BnSampler::new(any(&pmj_out[..]), any(2), any(0)) {
         keep(sampler.set_len());
-        keep(sampler.pixel_2d(any([0; 2]), any(0)).fill(any(&mut pairs[..])));
-        keep(sampler.pixel_1d(any([0; 2]), any(0), any(16)).fill(any(&mut samples[..])));
+        keep(
+            sampler
+                .pixel_2d(any([0; 2]), any(0))
+                .fill(any(&mut pairs[..])),
+        );
+        keep(
+            sampler
+                .pixel_1d(any([0; 2]), any(0), any(16))
+                .fill(any(&mut samples[..])),
+        );
     }
     keep(permutation_element(any(0), any(16), any(0)));
 
@@ -374,12 +411,12 @@ fn exercise() {
         keep(lattice.len());
         keep(lattice.next());
     }
-    keep(RotatedLattice::fill(any(&mut points[..])));
+    keep(RotatedLattice::points_into(any(&mut points[..])));
 
     // Spherical triangles from any directions.
     let v = any([[0.0f32; 3]; 3]);
     keep(solid_angle(v[0], v[1], v[2]));
-    if let Ok(t) = SphericalTriangle::new(v[0], v[1], v[2]) {
+    if let Ok(t) = SphericalTriangle::new([v[0], v[1], v[2]]) {
         keep((t.vertices(), t.solid_angle(), t.uses_planar_fallback()));
         keep((
             t.uses_hemisphere_fallback(),
@@ -397,23 +434,30 @@ fn exercise() {
     }
 
     // Error messages.
-    if let Err(e) = basu_owen::sample_slice(any(&[0u32; 1][..]), any(&mut points[..])) {
+    if let Err(e) = <trisample::BasuOwen as trisample::Mapping>::sample_slice(
+        any(&[0u32; 1][..]),
+        any(&mut points[..]),
+    ) {
         display(e);
     }
     if let Err(e) = Barycentric::from_b0_b1(any(U0F32::ZERO), any(U0F32::ZERO)) {
         display(e);
     }
-    if let Err(e) = VanDerCorput2::new().first::<1>(any(9)) {
+    if let Err(e) = VanDerCorput2::new()
+        .iter_from(0)
+        .take(any(9))
+        .collect_heapless::<1>()
+    {
         display(e);
     }
-    if let Err(e) = SphericalTriangle::new(v[0], v[1], v[2]) {
+    if let Err(e) = SphericalTriangle::new([v[0], v[1], v[2]]) {
         display(e);
     }
-    if let Err(e) = pmj::fill(
-        variant,
-        any(0),
+    if let Err(e) = pmj::points_into(
         any(&mut pmj_out[..]),
         any(&mut scratch[..]),
+        variant,
+        any(0),
     ) {
         display(e);
     }
@@ -423,6 +467,7 @@ fn exercise() {
 }
 
 fn mesh_calls<V: mesh::Vertex>(positions: &[V]) {
+    keep(positions.first().map(mesh::Vertex::is_finite));
     let indices = any(&[[0u32, 1, 2], [1, 2, 3], [0, 0, 3]][..]);
     let mut table = any([0u64; 3]);
     match Mesh::new(positions, indices, any(&mut table[..])) {

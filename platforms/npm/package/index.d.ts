@@ -100,7 +100,7 @@ export interface Trisample extends Core {
   /** n points of Sobol′ (0, 2), 2 words each. */
   sobol02(n: number, options?: SequenceOptions): Uint32Array;
   /** n (a power of two in 1..=65536) pmj02 or pmj02bn points, 2 words each; seed in 0..2^64. */
-  pmj02(n: number, options?: { seed?: bigint | number; blueNoise?: boolean }): Uint32Array;
+  pmj02(n: number, options?: { seed?: number; blueNoise?: boolean }): Uint32Array;
   /** n outputs of PCG32 (O'Neill's pcg32, the crate's `Pcg32::new(seed, stream)`; stream defaults to 54). */
   pcg32(n: number, options?: { seed?: bigint | number; stream?: bigint | number }): Uint32Array;
   /** The blue-noise Cranley–Patterson offset of pixel (x, y) in dimension dim. */

@@ -324,12 +324,12 @@ export async function instantiate(file, source) {
     pmj02(n, options) {
       const fn = 'pmj02';
       countArg(fn, 'n', n);
-      const { seed = 0n, blueNoise = false } = optionsArg(fn, options, ['seed', 'blueNoise']);
-      const s = u64Arg(fn, 'seed', seed);
+      const { seed = 0, blueNoise = false } = optionsArg(fn, options, ['seed', 'blueNoise']);
+      // The crate's one seed type is u32 (0.2); a bigint below 2^32 is accepted too.
+      const s = u32Arg(fn, 'seed', typeof seed === 'bigint' && seed >= 0n && seed < 1n << 32n ? Number(seed) : seed);
       if (typeof blueNoise !== 'boolean') throw invalid(fn, 'blueNoise must be a boolean', blueNoise);
       // The crate decides which counts it supports (a count past u32 is past its limit).
-      const [hi, lo] = hiLo(s);
-      check(x.pmj02(blueNoise ? 1 : 0, lo, hi, Math.min(n, 0xffffffff)));
+      check(x.pmj02(blueNoise ? 1 : 0, s, Math.min(n, 0xffffffff)));
       const at = x.pmj02_points() / 4;
       return u32().slice(at, at + 2 * n);
     },

@@ -120,11 +120,14 @@ test('defect 5: every other function checks its arguments', () => {
   invalid(() => ts.vanDerCorput4(1, { stat: 3 }), /vanDerCorput4: unknown option 'stat'/);
   invalid(() => ts.vanDerCorput4(1, 5), /vanDerCorput4: options must be an object/);
   for (const seed of [-1n, 2n ** 64n, 1.5, -1, 'abc', NaN, 2 ** 53]) {
-    invalid(() => ts.pmj02(64, { seed }), /pmj02: seed must be an integer in 0\.\.2\^64/);
+    invalid(() => ts.pmj02(64, { seed }), /pmj02: seed must be an integer in 0\.\.2\^32/);
     invalid(() => ts.pcg32(1, { seed }), /pcg32: seed /);
     invalid(() => ts.pcg32(1, { stream: seed }), /pcg32: stream /);
   }
-  assert.equal(ts.pmj02(4, { seed: 2n ** 64n - 1n }).length, 8);
+  // The crate's seed type is u32 (0.2): 2^32 is refused, the largest u32 (as a number
+  // or a bigint) gives the same points.
+  invalid(() => ts.pmj02(64, { seed: 2 ** 32 }), /pmj02: seed must be an integer in 0\.\.2\^32/);
+  assert.deepEqual(ts.pmj02(4, { seed: 2 ** 32 - 1 }), ts.pmj02(4, { seed: 2n ** 32n - 1n }));
   invalid(() => ts.pmj02(64, { blueNoise: 'yes' }), /pmj02: blueNoise must be a boolean/);
   invalid(() => ts.blueNoiseOffset(-1, 0, 0), /blueNoiseOffset: x /);
   invalid(() => ts.blueNoiseOffset(0, 2 ** 32, 0), /blueNoiseOffset: y /);

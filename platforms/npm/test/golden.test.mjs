@@ -56,8 +56,8 @@ test('full: every other family in the golden vectors', async () => {
     // The golden record has b0, b1; b2 is not read.
     assert.deepEqual(bitsOf([ts.basuOwenInvertF32([...f32(b), 0])]), out);
   }
-  each('uniform::sample', 2, (i) => ts.squareRootSampleSlice(i));
-  for (const [b, out] of records('uniform::invert')) assert.deepEqual([...ts.squareRootInvert(b)], out);
+  each('square_root::sample', 2, (i) => ts.squareRootSampleSlice(i));
+  for (const [b, out] of records('square_root::invert')) assert.deepEqual([...ts.squareRootInvert(b)], out);
   each('low_distortion::sample', 2, (i) => ts.lowDistortionSampleSlice(i));
   for (const [b, out] of records('low_distortion::invert')) assert.deepEqual([...ts.lowDistortionInvert(b)], out);
   for (const [[i], out] of records('radical_inverse::van_der_corput_base2')) {

@@ -5,7 +5,7 @@
 //! rational centroid (not of its 0.32 approximation), so the façade is at least as
 //! accurate as the seed's float loop on every input.
 
-use super::{invert, sample, sample_64};
+use super::{invert, invert_64, sample, sample_64};
 use crate::barycentric::Barycentric;
 use crate::sample_format::{sample_from_f32, sample_from_f64, sample_to_f32};
 
@@ -54,11 +54,17 @@ pub fn invert_f32(b: [f32; 3]) -> f32 {
     sample_to_f32(invert(Barycentric::from_f32(b[0], b[1])))
 }
 
-/// `b0`, `b1` as `f32` to the nearest valid [`Barycentric`], with the total rules of
-/// [`invert_f32`]: the same as [`Barycentric::from_f32`], which is where it lives now.
+/// The inverse of [`sample_64_f64`] for a point given by `f64` barycentrics
+/// `b = [b0, b1, b2]` (`b2` is not read): the sample, as `f64` in `[0, 1)`, whose
+/// level-32 cell contains the point, rounded down to a multiple of `2^-53` (the `f64`
+/// grid below one). `b0`, `b1` follow [`Barycentric64::from_f64`](crate::Barycentric64::from_f64)'s
+/// total rules (clamped, NaN as 0, projected onto `b2 = 0` when `b0 + b1 > 1`).
+#[inline]
 #[must_use]
-pub fn barycentric_from_f32(b0: f32, b1: f32) -> Barycentric {
-    Barycentric::from_f32(b0, b1)
+#[allow(clippy::cast_precision_loss)] // u >> 11 has 53 bits: exact in f64
+pub fn invert_64_f64(b: [f64; 3]) -> f64 {
+    let u = invert_64(crate::Barycentric64::from_f64(b[0], b[1]));
+    (u >> 11) as f64 * (1.0 / 9_007_199_254_740_992.0)
 }
 
 /// A centroid coordinate in 0.32 fixed point to the correctly rounded `f32` of the
@@ -223,17 +229,17 @@ mod tests {
         ];
         for &a in &odd {
             for &b in &odd {
-                let p = barycentric_from_f32(a, b);
+                let p = Barycentric::from_f32(a, b);
                 let s: u64 = p.to_bits().iter().map(|&x| u64::from(x)).sum();
                 assert_eq!(s, 1 << 32);
             }
         }
         assert_eq!(
-            barycentric_from_f32(0.25, 0.5).to_bits(),
+            Barycentric::from_f32(0.25, 0.5).to_bits(),
             [1 << 30, 1 << 31, 1 << 30]
         );
         assert_eq!(
-            barycentric_from_f32(0.75, 0.75).to_bits(),
+            Barycentric::from_f32(0.75, 0.75).to_bits(),
             [3 << 30, 1 << 30, 0]
         );
     }
@@ -243,14 +249,14 @@ mod tests {
         // Regression (found by tests/properties.rs): with b0 = 0 the cap on b1 wrapped to
         // 0, so every point of the edge b0 = 0 (and NaN or negative b0) went to vertex C.
         assert_eq!(
-            barycentric_from_f32(0.0, 0.5).to_bits(),
+            Barycentric::from_f32(0.0, 0.5).to_bits(),
             [0, 1 << 31, 1 << 31]
         );
         assert_eq!(
-            barycentric_from_f32(f32::NAN, 2f32.powi(-32)).to_bits()[1],
+            Barycentric::from_f32(f32::NAN, 2f32.powi(-32)).to_bits()[1],
             1
         );
-        assert_eq!(barycentric_from_f32(-1.0, 1.0).to_bits(), [0, u32::MAX, 1]);
+        assert_eq!(Barycentric::from_f32(-1.0, 1.0).to_bits(), [0, u32::MAX, 1]);
         // The sample of a point on that edge, not of the cell at vertex C.
         assert_eq!(invert_f32([0.0, 0.5, 0.5]), invert_f32([1e-9, 0.5, 0.5]));
     }

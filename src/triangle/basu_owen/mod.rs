@@ -14,8 +14,13 @@
 //! | [`sample_f32`] / [`invert_f32`] | `f32` ↔ `[f32; 3]` | façade over the integer maps |
 //! | [`sample_64_f64`] | `f64` → `[f64; 3]` | façade over the 64-bit map |
 //! | [`pdf`] | density | `2` w.r.t. area, uniform over the cells |
-//! | [`sample_slice`], [`sample_f32_slice`], [`invert_slice`], [`sample_64_slice`], [`invert_64_slice`] | slices | the scalar maps over slices |
-//! | [`sample_slice_soa`] | `u32` slice → three `u32` slices | [`sample_slice`] as structure of arrays |
+//! | [`BasuOwen`]`::{sample_slice, invert_slice}`, [`BasuOwen64`]`::…` ([`Mapping`]) | slices | blocked 16-bit lanes / the scalar maps |
+//! | [`sample_f32_slice`] | `f32` slice | [`sample_f32`], blocked |
+//! | [`sample_slice_soa`] | `u32` slice → three `u32` slices | `BasuOwen::sample_slice` as structure of arrays |
+//!
+//! [`BasuOwen`]: crate::triangle::mapping::BasuOwen
+//! [`BasuOwen64`]: crate::triangle::mapping::BasuOwen64
+//! [`Mapping`]: crate::Mapping
 //!
 //! The closed forms are derived in the `forward` and `inverse` source files: in the
 //! forward map every coordinate is a signed sum of powers of two whose signs are the
@@ -48,12 +53,12 @@ mod float;
 mod forward;
 mod inverse;
 
-pub use float::{barycentric_from_f32, invert_f32, sample_64_f64, sample_f32};
+pub use float::{invert_64_f64, invert_f32, sample_64_f64, sample_f32};
 pub use forward::{sample, sample_64};
 pub use inverse::{invert, invert_64};
 
-use crate::barycentric::{Barycentric, Barycentric64};
-use crate::batch::{LengthMismatch, map_slice};
+use crate::barycentric::Barycentric;
+use crate::batch::LengthError;
 
 /// The density of [`sample`] for a uniformly distributed sample, with respect to area on
 /// the reference triangle: `1 / area = 2` everywhere.
@@ -68,20 +73,16 @@ pub const fn pdf(_b: Barycentric) -> f32 {
     super::UNIFORM_DENSITY
 }
 
-/// [`sample`] over a slice: `out[i] = sample(samples[i])`.
-///
-/// Bit-identical to `sample` element by element, but computed in blocks with the unzip
+/// [`sample`] over a slice, for [`BasuOwen::sample_slice`](crate::triangle::mapping::BasuOwen):
+/// bit-identical to `sample` element by element, but computed in blocks with the unzip
 /// and the scan in 16-bit lanes (twice the lanes per vector register; the derivation is
 /// in the `forward` source file), which is faster than the element-wise loop where the
 /// compiler vectorizes (checked equal to `sample` on every `u32`).
-///
-/// # Errors
-/// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
-pub fn sample_slice(samples: &[u32], out: &mut [Barycentric]) -> Result<(), LengthMismatch> {
+pub(crate) fn sample_blocked(samples: &[u32], out: &mut [Barycentric]) -> Result<(), LengthError> {
     if samples.len() != out.len() {
-        return Err(LengthMismatch {
-            input: samples.len(),
-            output: out.len(),
+        return Err(LengthError {
+            needed: samples.len(),
+            given: out.len(),
         });
     }
     forward::sample_blocked(samples, out);
@@ -92,19 +93,20 @@ pub fn sample_slice(samples: &[u32], out: &mut [Barycentric]) -> Result<(), Leng
 /// `[out[0][i], out[1][i], out[2][i]] = sample(samples[i]).to_bits()`, the raw 0.32
 /// fixed-point `b0`, `b1`, `b2`.
 ///
-/// The same blocked computation as [`sample_slice`] without interleaving the three
+/// The same blocked computation as
+/// [`BasuOwen::sample_slice`](crate::triangle::mapping::Mapping::sample_slice) without interleaving the three
 /// coordinates into [`Barycentric`]s, which is the costliest part of that loop with
 /// vector instructions (checked equal to `sample` on every `u32`). For renderers that
 /// keep coordinates in separate arrays.
 ///
 /// # Errors
-/// [`LengthMismatch`] when an output's length differs from the input's (`output` is the
+/// [`LengthError`] when an output's length differs from the input's (`output` is the
 /// first such length); the outputs are then left untouched.
-pub fn sample_slice_soa(samples: &[u32], out: [&mut [u32]; 3]) -> Result<(), LengthMismatch> {
+pub fn sample_slice_soa(samples: &[u32], out: [&mut [u32]; 3]) -> Result<(), LengthError> {
     if let Some(o) = out.iter().find(|o| o.len() != samples.len()) {
-        return Err(LengthMismatch {
-            input: samples.len(),
-            output: o.len(),
+        return Err(LengthError {
+            needed: samples.len(),
+            given: o.len(),
         });
     }
     forward::sample_blocked_soa(samples, out);
@@ -114,42 +116,18 @@ pub fn sample_slice_soa(samples: &[u32], out: [&mut [u32]; 3]) -> Result<(), Len
 /// [`sample_f32`] over a slice: `out[i] = sample_f32(samples[i])`.
 ///
 /// Bit-identical to `sample_f32` element by element (tested on every `f32` below one and
-/// the special values), computed like [`sample_slice`] in blocks with a division-free
+/// the special values), computed like `BasuOwen::sample_slice` in blocks with a division-free
 /// conversion to `f32`.
 ///
 /// # Errors
-/// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
-pub fn sample_f32_slice(samples: &[f32], out: &mut [[f32; 3]]) -> Result<(), LengthMismatch> {
+/// [`LengthError`] when the lengths differ; `out` is then left untouched.
+pub fn sample_f32_slice(samples: &[f32], out: &mut [[f32; 3]]) -> Result<(), LengthError> {
     if samples.len() != out.len() {
-        return Err(LengthMismatch {
-            input: samples.len(),
-            output: out.len(),
+        return Err(LengthError {
+            needed: samples.len(),
+            given: out.len(),
         });
     }
     float::sample_f32_blocked(samples, out);
     Ok(())
-}
-
-/// [`invert`] over a slice: `out[i] = invert(points[i])`.
-///
-/// # Errors
-/// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
-pub fn invert_slice(points: &[Barycentric], out: &mut [u32]) -> Result<(), LengthMismatch> {
-    map_slice(points, out, invert)
-}
-
-/// [`sample_64`] over a slice: `out[i] = sample_64(samples[i])`.
-///
-/// # Errors
-/// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
-pub fn sample_64_slice(samples: &[u64], out: &mut [Barycentric64]) -> Result<(), LengthMismatch> {
-    map_slice(samples, out, sample_64)
-}
-
-/// [`invert_64`] over a slice: `out[i] = invert_64(points[i])`.
-///
-/// # Errors
-/// [`LengthMismatch`] when the lengths differ; `out` is then left untouched.
-pub fn invert_64_slice(points: &[Barycentric64], out: &mut [u64]) -> Result<(), LengthMismatch> {
-    map_slice(points, out, invert_64)
 }

@@ -53,9 +53,13 @@ fn main() -> ! {
         black_box(trisample::basu_owen::sample(u));
     });
     report("basu_owen_sample", t);
-    let octant = SphericalTriangle::new([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]).unwrap();
+    let octant =
+        SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]).unwrap();
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(octant.sample([(u >> 8) as f32 / 16_777_216.0, (u & 0xff_ffff) as f32 / 16_777_216.0]));
+        black_box(octant.sample([
+            (u >> 8) as f32 / 16_777_216.0,
+            (u & 0xff_ffff) as f32 / 16_777_216.0,
+        ]));
     });
     report("spherical_sample_octant", t);
     let t = ticks(&p.SYST, &mut |u| {
@@ -63,18 +67,30 @@ fn main() -> ! {
     });
     report("spherical_sample_basu_owen_octant", t);
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(octant.invert([1.0, (u >> 16) as f32 / 65536.0, (u & 0xffff) as f32 / 65536.0]));
+        black_box(octant.invert([
+            1.0,
+            (u >> 16) as f32 / 65536.0,
+            (u & 0xffff) as f32 / 65536.0,
+        ]));
     });
     report("spherical_invert_octant", t);
     // Issue 16's near-hemisphere finding (2π - Ω = 1.6e-7: Arvo's map in f64).
-    let near = SphericalTriangle::new([33.0, 112.0, -4.0], [-78.0, 48.0, 72.0], [73.0, -73.0, -73.0]).unwrap();
+    let near = SphericalTriangle::new([
+        [33.0, 112.0, -4.0],
+        [-78.0, 48.0, 72.0],
+        [73.0, -73.0, -73.0],
+    ])
+    .unwrap();
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(near.sample([(u >> 8) as f32 / 16_777_216.0, (u & 0xff_ffff) as f32 / 16_777_216.0]));
+        black_box(near.sample([
+            (u >> 8) as f32 / 16_777_216.0,
+            (u & 0xff_ffff) as f32 / 16_777_216.0,
+        ]));
     });
     report("spherical_sample_near_hemisphere", t);
     let t = ticks(&p.SYST, &mut |u| {
         let v = [u as f32, (u >> 3) as f32, 1.0];
-        black_box(SphericalTriangle::new(v, [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]).ok());
+        black_box(SphericalTriangle::new([v, [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]).ok());
     });
     report("spherical_new", t);
     debug::exit(debug::EXIT_SUCCESS);

@@ -458,8 +458,8 @@ pub fn golden_requests() -> Vec<(&'static str, [u32; 16], Vec<u32>)> {
             "basu_owen::sample" => request(op::BASU_OWEN_SAMPLE, i),
             "basu_owen::invert" => request(op::BASU_OWEN_INVERT, i),
             // The square-root map's records, under its first name and its new one.
-            "uniform::sample" | "square_root::sample" => request(op::SQUARE_ROOT_SAMPLE, i),
-            "uniform::invert" | "square_root::invert" => request(op::SQUARE_ROOT_INVERT, i),
+            "square_root::sample" => request(op::SQUARE_ROOT_SAMPLE, i),
+            "square_root::invert" => request(op::SQUARE_ROOT_INVERT, i),
             "low_distortion::sample" => request(op::LOW_DISTORTION_SAMPLE, i),
             "low_distortion::invert" => request(op::LOW_DISTORTION_INVERT, i),
             "radical_inverse::van_der_corput_base4" => request(op::VAN_DER_CORPUT_BASE4, i),

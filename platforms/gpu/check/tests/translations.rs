@@ -127,8 +127,8 @@ fn the_committed_golden_file_through_wgsl() {
         let o = match name {
             "basu_owen::sample" => op::BASU_OWEN_SAMPLE,
             "basu_owen::invert" => op::BASU_OWEN_INVERT,
-            "uniform::sample" | "square_root::sample" => op::SQUARE_ROOT_SAMPLE,
-            "uniform::invert" | "square_root::invert" => op::SQUARE_ROOT_INVERT,
+            "square_root::sample" => op::SQUARE_ROOT_SAMPLE,
+            "square_root::invert" => op::SQUARE_ROOT_INVERT,
             "low_distortion::sample" => op::LOW_DISTORTION_SAMPLE,
             "low_distortion::invert" => op::LOW_DISTORTION_INVERT,
             "radical_inverse::van_der_corput_base4" => op::VAN_DER_CORPUT_BASE4,

@@ -187,10 +187,10 @@ pub extern "C" fn triangle_invert(tri: u32, mapping: u32, inp: u32, n: u32, out:
 }
 
 fn spherical(at: u32) -> Result<SphericalTriangle, i32> {
-    let [a, b, c] = vertices(at)?;
-    SphericalTriangle::new(a, b, c).map_err(|e| match e {
+    SphericalTriangle::new(vertices(at)?).map_err(|e| match e {
         SphericalTriangleError::NonFinite => E_NON_FINITE,
         SphericalTriangleError::ZeroLength => E_ZERO_LENGTH,
+        _ => E_INVALID_ARGUMENT,
     })
 }
 
@@ -265,8 +265,8 @@ pub extern "C" fn van_der_corput(
         return E_LENGTH;
     };
     let result = match base {
-        2 => VanDerCorput2::randomized(r).fill(start, slice),
-        4 => VanDerCorput4::randomized(r).fill(start, slice),
+        2 => VanDerCorput2::randomized(r).points_from(start, slice),
+        4 => VanDerCorput4::randomized(r).points_from(start, slice),
         _ => return E_INVALID_ARGUMENT,
     };
     match result {
@@ -286,7 +286,7 @@ pub extern "C" fn sobol02(kind: u32, parameter: u32, start: u32, n: u32, out: u3
         return E_LENGTH;
     };
     let (pairs, _) = slice.as_chunks_mut::<2>();
-    match Sobol02::randomized(r).fill(start, pairs) {
+    match Sobol02::randomized(r).points_from(start, pairs) {
         Ok(()) => 0,
         Err(GeneratorError::IndexOverflow) => E_INDEX_OVERFLOW,
         Err(_) => E_LENGTH,
@@ -307,12 +307,12 @@ pub extern "C" fn pmj02_points() -> u32 {
     (&raw const PMJ) as u32
 }
 
-/// pmj02 (`blue_noise` 0) or pmj02bn: the first `n` points for the 64-bit seed
-/// `(seed_lo, seed_hi)` into the pmj02 region ([`pmj02_points`], 2 words each), its
+/// pmj02 (`blue_noise` 0) or pmj02bn: the first `n` points for the (u32) seed into
+/// the pmj02 region ([`pmj02_points`], 2 words each), its
 /// scratch after them. Errors are the library's: [`E_UNSUPPORTED_COUNT`] unless `n` is
 /// a power of two in `1..=65536`.
 #[unsafe(no_mangle)]
-pub extern "C" fn pmj02(blue_noise: u32, seed_lo: u32, seed_hi: u32, n: u32) -> i32 {
+pub extern "C" fn pmj02(blue_noise: u32, seed: u32, n: u32) -> i32 {
     let variant = if blue_noise != 0 {
         Variant::Pmj02Bn
     } else {
@@ -328,11 +328,11 @@ pub extern "C" fn pmj02(blue_noise: u32, seed_lo: u32, seed_hi: u32, n: u32) -> 
     let region = unsafe { &mut *(&raw mut PMJ) };
     let (points, scratch) = region.split_at_mut(2 * n);
     let (pairs, _) = points.as_chunks_mut::<2>();
-    match pmj::fill(variant, join(seed_hi, seed_lo), pairs, scratch) {
+    match pmj::points_into(pairs, scratch, variant, seed) {
         Ok(()) => 0,
         Err(PmjError::UnsupportedCount(_)) => E_UNSUPPORTED_COUNT,
-        Err(PmjError::ScratchTooSmall { .. }) => E_SCRATCH_TOO_SMALL,
-        Err(PmjError::NoValidStratum { .. }) => E_NO_VALID_STRATUM,
+        Err(PmjError::Length(_)) => E_SCRATCH_TOO_SMALL,
+        Err(_) => E_NO_VALID_STRATUM,
     }
 }
 

@@ -5,7 +5,7 @@ mod mapping_common;
 
 use mapping_common::{assert_uniform_over_cells, max_mean, sample_pairs};
 use proptest::prelude::*;
-use trisample::{Barycentric, LengthMismatch, sample_to_f32, uniform};
+use trisample::{Barycentric, LengthError, sample_to_f32, square_root};
 
 const ULP32: f64 = 1.0 / 4_294_967_296.0;
 
@@ -17,7 +17,7 @@ fn s_of(b: Barycentric) -> u64 {
 
 /// Checks one sample against the exact rational definition of the documented rounding.
 fn check_rounding(u: [u32; 2]) {
-    let b = uniform::sample(u);
+    let b = square_root::sample(u);
     let [b0, b1, b2] = b.to_bits();
     assert_eq!(u64::from(b0) + u64::from(b1) + u64::from(b2), 1 << 32);
     let s = s_of(b);
@@ -47,9 +47,9 @@ proptest! {
 
     #[test]
     fn round_trip_is_within_the_stated_bounds(u0: u32, u1: u32) {
-        let b = uniform::sample([u0, u1]);
+        let b = square_root::sample([u0, u1]);
         let s = s_of(b);
-        let [v0, v1] = uniform::invert(b);
+        let [v0, v1] = square_root::invert(b);
         prop_assert!(u0.abs_diff(v0) <= 1);
         // |Δu1| ≤ 2^31/s + 1, in integers.
         prop_assert!(u64::from(u1.abs_diff(v1)) * s <= (1 << 31) + s);
@@ -60,9 +60,9 @@ proptest! {
 fn edges_and_corners_round_and_round_trip() {
     for u in sample_pairs(1, 0) {
         check_rounding(u);
-        let [v0, v1] = uniform::invert(uniform::sample(u));
+        let [v0, v1] = square_root::invert(square_root::sample(u));
         assert!(u[0].abs_diff(v0) <= 1, "{u:?}");
-        let s = s_of(uniform::sample(u));
+        let s = s_of(square_root::sample(u));
         assert!(u64::from(u[1].abs_diff(v1)) * s <= (1 << 31) + s, "{u:?}");
     }
 }
@@ -73,11 +73,11 @@ fn round_trip_is_exact_where_the_map_is_injective() {
     // recovers u0 exactly; u1 exactly where s ≥ 2^31 (b0 ≤ 1/2).
     for [u0, u1] in sample_pairs(2, 200_000) {
         let u0 = u0 >> 4;
-        assert_eq!(uniform::invert(uniform::sample([u0, u1]))[0], u0);
+        assert_eq!(square_root::invert(square_root::sample([u0, u1]))[0], u0);
     }
     for [u0, u1] in sample_pairs(3, 200_000) {
         let u0 = u0 | 0xC000_0000; // u0 ≥ 3/4, s ≥ 0.866·2^32
-        let v1 = uniform::invert(uniform::sample([u0, u1]))[1];
+        let v1 = square_root::invert(square_root::sample([u0, u1]))[1];
         assert!(u1.abs_diff(v1) <= 1, "{u0} {u1}");
     }
 }
@@ -87,14 +87,14 @@ fn forward_of_inverse_is_the_identity_on_the_image() {
     // For points the map produces, invert finds a sample with the same image: the
     // information lost by invert(sample(u)) is only which of the merged samples it was.
     for u in sample_pairs(4, 200_000) {
-        let b = uniform::sample(u);
-        assert_eq!(uniform::sample(uniform::invert(b)), b, "{u:?}");
+        let b = square_root::sample(u);
+        assert_eq!(square_root::sample(square_root::invert(b)), b, "{u:?}");
     }
 }
 
 #[test]
 fn uniform_over_the_basu_owen_cells() {
-    assert_uniform_over_cells(0x5eed_0001, uniform::sample);
+    assert_uniform_over_cells(0x5eed_0001, square_root::sample);
 }
 
 /// pbrt-v3's formula in f64 at sample values `x`, `y`.
@@ -107,14 +107,16 @@ fn reference(x: f64, y: f64) -> [f64; 3] {
 fn fixed_point_and_f32_agree_with_the_f64_formula_and_each_other() {
     for u in sample_pairs(5, 200_000) {
         let mid = u.map(|x| (f64::from(x) + 0.5) * ULP32);
-        let fixed = uniform::sample(u).to_bits().map(|x| f64::from(x) * ULP32);
+        let fixed = square_root::sample(u)
+            .to_bits()
+            .map(|x| f64::from(x) * ULP32);
         for (a, r) in fixed.iter().zip(reference(mid[0], mid[1])) {
             // b0 is within 1/2 unit; b1, b2 within 1/2 of their rounding plus their
             // share of s's error: 1 unit in all, plus the f64 formula's own error.
             assert!((a - r).abs() <= 1.001 * ULP32, "{u:?}: {fixed:?}");
         }
         let f = u.map(sample_to_f32);
-        let single = uniform::sample_f32(f);
+        let single = square_root::sample_f32(f);
         let r = reference(f64::from(f[0]), f64::from(f[1]));
         for (a, r) in single.iter().zip(r) {
             assert!(
@@ -138,7 +140,7 @@ fn fixed_point_and_f32_agree_with_the_f64_formula_and_each_other() {
 fn f32_round_trip() {
     for u in sample_pairs(6, 200_000) {
         let f = u.map(sample_to_f32);
-        let back = uniform::invert_f32(uniform::sample_f32(f));
+        let back = square_root::invert_f32(square_root::sample_f32(f));
         assert!(
             (back[0] - f[0]).abs() <= 4.0 * f32::EPSILON / 2.0,
             "{f:?} {back:?}"
@@ -156,26 +158,26 @@ fn f32_round_trip() {
 #[test]
 fn slices_are_the_scalar_map() {
     let input = sample_pairs(7, 100);
-    let mut out = vec![uniform::sample([0, 0]); input.len()];
-    uniform::sample_slice(&input, &mut out).unwrap();
+    let mut out = vec![square_root::sample([0, 0]); input.len()];
+    <trisample::SquareRoot as trisample::Mapping>::sample_slice(&input, &mut out).unwrap();
     assert!(
         input
             .iter()
             .zip(&out)
-            .all(|(&u, &b)| uniform::sample(u) == b)
+            .all(|(&u, &b)| square_root::sample(u) == b)
     );
     let mut back = vec![[0u32; 2]; out.len()];
-    uniform::invert_slice(&out, &mut back).unwrap();
+    <trisample::SquareRoot as trisample::Mapping>::invert_slice(&out, &mut back).unwrap();
     assert!(
         out.iter()
             .zip(&back)
-            .all(|(&b, &u)| uniform::invert(b) == u)
+            .all(|(&b, &u)| square_root::invert(b) == u)
     );
     assert_eq!(
-        uniform::sample_slice(&input, &mut out[1..]),
-        Err(LengthMismatch {
-            input: input.len(),
-            output: input.len() - 1
+        <trisample::SquareRoot as trisample::Mapping>::sample_slice(&input, &mut out[1..]),
+        Err(LengthError {
+            needed: input.len(),
+            given: input.len() - 1
         })
     );
 }
@@ -188,7 +190,7 @@ fn report_round_trip_errors() {
     let pairs = sample_pairs(8, 4_000_000);
     let trips: Vec<([u32; 2], [u32; 2])> = pairs
         .iter()
-        .map(|&u| (u, uniform::invert(uniform::sample(u))))
+        .map(|&u| (u, square_root::invert(square_root::sample(u))))
         .collect();
     let (m0, t0) = max_mean(trips.iter().map(|(u, v)| f64::from(u[0].abs_diff(v[0]))));
     let (m1, t1) = max_mean(trips.iter().map(|(u, v)| f64::from(u[1].abs_diff(v[1]))));
@@ -196,7 +198,7 @@ fn report_round_trip_errors() {
     let (m1h, t1h) = max_mean(
         trips
             .iter()
-            .filter(|(u, _)| s_of(uniform::sample(*u)) >= 1 << 31)
+            .filter(|(u, _)| s_of(square_root::sample(*u)) >= 1 << 31)
             .map(|(u, v)| f64::from(u[1].abs_diff(v[1]))),
     );
     println!("uniform fixed, where b0 <= 1/2: u1 max {m1h} mean {t1h:.3} (units 2^-32)");
@@ -206,8 +208,8 @@ fn report_round_trip_errors() {
         100.0 * exact as f64 / pairs.len() as f64
     );
     let (mp, tp) = max_mean(pairs.iter().flat_map(|&u| {
-        let b = uniform::sample(u);
-        let c = uniform::sample(uniform::invert(b));
+        let b = square_root::sample(u);
+        let c = square_root::sample(square_root::invert(b));
         b.to_bits()
             .into_iter()
             .zip(c.to_bits())
@@ -216,14 +218,14 @@ fn report_round_trip_errors() {
     println!("uniform fixed sample(invert(b)) - b: max {mp} mean {tp:.3} (units 2^-32)");
     let (mf, tf) = max_mean(pairs.iter().filter(|u| u[0] >= 256).flat_map(|&u| {
         let f = u.map(sample_to_f32);
-        let back = uniform::invert_f32(uniform::sample_f32(f));
+        let back = square_root::invert_f32(square_root::sample_f32(f));
         [(back[0] - f[0]) as f64, (back[1] - f[1]) as f64].map(|d| d / 2f64.powi(-24))
     }));
     println!(
         "uniform f32 invert_f32(sample_f32(u)) - u: max {mf} mean {tf:.3} (units 2^-24; u0 > 0, u1 is lost at vertex A)"
     );
     let (ms, ts) = max_mean(pairs.iter().map(|&u| {
-        let b = uniform::sample_f32(u.map(sample_to_f32));
+        let b = square_root::sample_f32(u.map(sample_to_f32));
         (b.iter().map(|&x| f64::from(x)).sum::<f64>() - 1.0) / 2f64.powi(-24)
     }));
     println!("uniform f32 |b0 + b1 + b2 - 1|: max {ms} mean {ts:.3} (units 2^-24)");

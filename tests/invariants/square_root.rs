@@ -1,15 +1,15 @@
-//! `trisample::uniform`: the square-root mapping, fixed point and `f32`.
+//! `trisample::square_root`: the square-root mapping, fixed point and `f32`.
 
 use super::barycentric::{assert_exact_sum, point};
 use super::slices;
-use trisample::{Barycentric, uniform};
+use trisample::{Barycentric, square_root};
 
 /// `sample([u0, u1])` follows the documented rounding, checked in exact integers:
 /// `s = 1 - b0` is the nearest integer to `√((2u0 + 1)·2^31)` (`2^32 - 1` for
 /// `u0 = u32::MAX`), `b1` is `(2u1 + 1)·s / 2^33` rounded (ties up), `b1 + b2 = s`; and
 /// the round trip is within the documented bounds `|Δu0| ≤ 1`, `|Δu1| ≤ 2^31/s + 1`.
 pub fn sample(u0: u32, u1: u32) {
-    let b = uniform::sample([u0, u1]);
+    let b = square_root::sample([u0, u1]);
     assert_exact_sum(b);
     let [b0, b1, b2] = b.to_bits().map(u128::from);
     let s = (1 << 32) - b0;
@@ -27,13 +27,13 @@ pub fn sample(u0: u32, u1: u32) {
         "u1 = {u1}"
     );
     assert_eq!(b1 + b2, s);
-    let [v0, v1] = uniform::invert(b);
+    let [v0, v1] = square_root::invert(b);
     assert!(u0.abs_diff(v0) <= 1, "u0 {u0} -> {v0}");
     assert!(
         u128::from(u1.abs_diff(v1)) <= (1 << 31) / s + 1,
         "u1 {u1} -> {v1}, s {s}"
     );
-    assert_eq!(uniform::pdf(b), 2.0);
+    assert_eq!(square_root::pdf(b), 2.0);
 }
 
 /// `invert(b)` is `[⌊s²/2^32⌋, ⌊b1·2^32/s⌋]` with `s = b1 + b2`, saturated.
@@ -42,14 +42,14 @@ pub fn invert(x: u32, y: u32) {
     let [_, b1, b2] = b.to_bits().map(u128::from);
     let s = b1 + b2;
     let expected = [(s * s) >> 32, (b1 << 32) / s].map(|v| v.min(u32::MAX.into()) as u32);
-    assert_eq!(uniform::invert(b), expected, "{b:?}");
+    assert_eq!(square_root::invert(b), expected, "{b:?}");
 }
 
 /// `sample_f32` on any bit patterns: finite, in `[0, 1]`, summing to one within `2^-23`,
 /// and within `2^-23` of the exact formula on the clamped inputs.
 pub fn sample_f32(bits0: u32, bits1: u32) {
     let u = [f32::from_bits(bits0), f32::from_bits(bits1)];
-    let got = uniform::sample_f32(u);
+    let got = square_root::sample_f32(u);
     assert!(
         got.iter().all(|&x| (0.0..=1.0).contains(&x)),
         "{u:?} -> {got:?}"
@@ -77,11 +77,11 @@ pub fn sample_f32(bits0: u32, bits1: u32) {
 /// `invert_f32` on any three bit patterns: finite, in `[0, 1)`.
 pub fn invert_f32(bits: [u32; 3]) {
     let b = bits.map(f32::from_bits);
-    let u = uniform::invert_f32(b);
+    let u = square_root::invert_f32(b);
     assert!(u.iter().all(|&x| (0.0..1.0).contains(&x)), "{b:?} -> {u:?}");
 }
 
-/// The slice forms are the scalar maps, or `LengthMismatch` leaving `out` alone.
+/// The slice forms are the scalar maps, or `LengthError` leaving `out` alone.
 pub fn slices(samples: &[(u32, u32)], out_len: usize) {
     let samples: Vec<[u32; 2]> = samples.iter().map(|&(a, b)| [a, b]).collect();
     let edge = [point(1 << 31, 1 << 31), point(1, u32::MAX)];
@@ -89,15 +89,15 @@ pub fn slices(samples: &[(u32, u32)], out_len: usize) {
         &samples,
         out_len,
         edge,
-        uniform::sample_slice,
-        uniform::sample,
+        <trisample::SquareRoot as trisample::Mapping>::sample_slice,
+        square_root::sample,
     );
     let points: Vec<Barycentric> = samples.iter().map(|&[a, b]| point(a, b)).collect();
     slices::check(
         &points,
         out_len,
         [[0; 2], [u32::MAX; 2]],
-        uniform::invert_slice,
-        uniform::invert,
+        <trisample::SquareRoot as trisample::Mapping>::invert_slice,
+        square_root::invert,
     );
 }
