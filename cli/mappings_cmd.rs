@@ -1,4 +1,4 @@
-//! `map`/`invert` for `uniform`, `low-distortion`, `spherical` and
+//! `map`/`invert` for `square-root`, `low-distortion`, `spherical` and
 //! `spherical-basu-owen`.
 
 use crate::io::{
@@ -14,7 +14,7 @@ pub struct Planar {
     pub invert: fn(Barycentric) -> [u32; 2],
 }
 
-pub const UNIFORM: Planar = Planar {
+pub const SQUARE_ROOT: Planar = Planar {
     sample: square_root::sample,
     invert: square_root::invert,
 };

@@ -28,7 +28,7 @@ pub fn van_der_corput_base4_plain(i: u32) -> u32 {
     out
 }
 
-/// Runs the `sample` example with `args`, feeding it `stdin`, and collects its output.
+/// Runs the `trisample` binary with `args`, feeding it `stdin`, and collects its output.
 pub fn run_sample_tool(args: &[&str], stdin: &str) -> std::process::Output {
     use std::io::Write;
     use std::process::{Command, Stdio};
@@ -39,16 +39,13 @@ pub fn run_sample_tool(args: &[&str], stdin: &str) -> std::process::Output {
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
-        .unwrap_or_else(|e| panic!("{}: {e} (`cargo test` builds the examples)", tool.display()));
+        .unwrap_or_else(|e| panic!("{}: {e} (`cargo test` builds the binary)", tool.display()));
     // A usage error exits before reading stdin: a broken pipe here is expected then.
     let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
     child.wait_with_output().unwrap()
 }
 
-/// The `sample` example binary, which `cargo test` builds next to the test binaries.
+/// The `trisample` binary, which cargo builds for the package's integration tests.
 pub fn sample_tool() -> std::path::PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().unwrap().parent().unwrap(); // target/<profile>
-    dir.join("examples")
-        .join(format!("sample{}", std::env::consts::EXE_SUFFIX))
+    std::path::PathBuf::from(env!("CARGO_BIN_EXE_trisample"))
 }

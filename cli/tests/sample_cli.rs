@@ -114,7 +114,7 @@ fn malformed_lines_are_reported_with_their_number_and_a_failure_status() {
 #[cfg_attr(miri, ignore = "spawns a process")]
 #[test]
 fn usage_errors_name_what_was_wrong_and_exit_2() {
-    let mappings = "basu-owen, uniform, low-distortion, spherical, spherical-basu-owen";
+    let mappings = "basu-owen, square-root, low-distortion, spherical, spherical-basu-owen";
     let tri = "1 0 0 0 1 0 0 0 1";
     for (args, needle) in [
         (&[][..], "missing the command; expected one of: map, invert"),
@@ -177,7 +177,7 @@ fn help_exits_0_on_every_command() {
         let out = run(args, "");
         assert!(out.status.success(), "{args:?}: {out:?}");
         let stdout = String::from_utf8(out.stdout).unwrap();
-        assert!(stdout.starts_with("usage: sample"), "{args:?}: {stdout}");
+        assert!(stdout.starts_with("usage: trisample"), "{args:?}: {stdout}");
         assert!(out.stderr.is_empty(), "{args:?}");
     }
 }

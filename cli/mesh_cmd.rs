@@ -19,7 +19,7 @@ use trisample::generators::scramble::{cranley_patterson, owen_base4};
 use trisample::mesh::{self, Mesh, MeshSample};
 
 pub const USAGE: &str =
-    "usage: sample mesh --obj FILE --count N [--sets K] [--seed S] [--owen4 | --exact | --random] [--throughput]
+    "usage: trisample mesh --obj FILE --count N [--sets K] [--seed S] [--owen4 | --exact | --random] [--throughput]
 prints `set index triangle b0 b1 b2 x y z` per point: `triangle` is the 0-based index of
 the triangle in file order (a polygon face is fanned into consecutive triangles), b0 b1
 b2 its barycentric weights (of the face's vertices in file order), x y z the point

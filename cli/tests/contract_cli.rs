@@ -4,10 +4,10 @@
 //!
 //! | op | how the tool runs it |
 //! |---|---|
-//! | `basu_owen_sample` | the args as one stdin line of `sample map basu-owen` |
-//! | `basu_owen_invert` | one stdin line of `sample invert basu-owen`, each token `w` written as the exact decimal `w / 2^32` (the tool reads decimals summing to 1); `nan`, `inf` and bare words as they are |
-//! | `spherical_solid_angle` | `sample map spherical --tri "<args>"`: its errors (the tool prints no solid angle, so the `value` cases do not apply) |
-//! | `van_der_corput4`, `sobol02`, `pmj02` | `sample points vdc4 / sobol / pmj02 --count <arg>` |
+//! | `basu_owen_sample` | the args as one stdin line of `trisample map basu-owen` |
+//! | `basu_owen_invert` | one stdin line of `trisample invert basu-owen`, each token `w` written as the exact decimal `w / 2^32` (the tool reads decimals summing to 1); `nan`, `inf` and bare words as they are |
+//! | `spherical_solid_angle` | `trisample map spherical --tri "<args>"`: its errors (the tool prints no solid angle, so the `value` cases do not apply) |
+//! | `van_der_corput4`, `sobol02`, `pmj02` | `trisample points vdc4 / sobol / pmj02 --count <arg>` |
 //!
 //! An `error` on a stdin line is exit status 1, one line `line N: ...` on stderr and
 //! nothing on stdout for that line (checked after a good line, so the error must name
@@ -40,10 +40,7 @@ impl Case {
 }
 
 fn cases() -> Vec<Case> {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../tests/contract/cases.txt"
-    );
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/contract/cases.txt");
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
     parse_cases(&text, path)
 }
@@ -161,7 +158,7 @@ fn expected_words(c: &Case) -> Vec<u32> {
         .collect()
 }
 
-/// The stdin line a case's args make for `sample <command> basu-owen`.
+/// The stdin line a case's args make for `trisample <command> basu-owen`.
 fn stdin_line(c: &Case) -> String {
     if c.op == "basu_owen_invert" {
         c.args

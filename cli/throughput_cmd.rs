@@ -19,35 +19,32 @@ use trisample::{basu_owen, low_distortion, sample_to_f32, square_root};
 /// The mappings this command can time (their slice forms).
 /// `arvo` and `spherical-basu-owen` sample the octant `x, y, z ≥ 0` (`SphericalTriangle`
 /// `sample_slice` and `sample_basu_owen_slice`).
-/// `uniform-f32` and `low-distortion-f32` have no slice form in the library: they run
-/// the scalar `sample_f32` in a plain loop over the slice (what the slice adapter does).
-/// `plain-std-sqrt-u32` and `plain-std-sqrt-f32` are BASELINES, not library code: the
-/// traditional map as a user with std writes it ([`plain_std_sqrt_u32`]), for comparison.
+/// `square-root-f32` and `low-distortion-f32` have no slice form in the library: they
+/// run the scalar `sample_f32` in a plain loop over the slice (what the slice adapter
+/// does). The plain-std baselines (the traditional map as a user writes it) are the
+/// lab's (`lab/benches`, BENCHMARKS.md), not the tool's. `uniform` and `uniform-f32`
+/// are undocumented aliases of the square-root names (0.1's).
 pub const MAPPINGS: &[&str] = &[
     "basu-owen",
     "basu-owen-f32",
-    "uniform",
-    "uniform-f32",
+    "square-root",
+    "square-root-f32",
     "low-distortion",
     "low-distortion-f32",
     "arvo",
     "spherical-basu-owen",
-    "plain-std-sqrt-u32",
-    "plain-std-sqrt-f32",
 ];
 const DEFAULT_COUNT: u64 = 1 << 20;
 /// The most points the buffers hold: the default count, so that a default run times
 /// the same inputs as before the buffers were capped.
 const CHUNK: usize = 1 << 20;
 /// What `throughput --help` prints.
-pub const USAGE: &str = "usage: sample throughput <mapping> [--count N]
+pub const USAGE: &str = "usage: trisample throughput <mapping> [--count N]
   time the library's slice form of <mapping> over N generated inputs (default 2^20, at
   most 2^32; beyond 2^20 the same 2^20 inputs repeat, in fixed-size buffers), best of 7
   runs; prints `mapping`, `count`, `best_of`, then `ns_per_sample X`
-mappings: basu-owen, basu-owen-f32, uniform, uniform-f32, low-distortion,
-  low-distortion-f32, arvo, spherical-basu-owen (these two on the octant),
-  plain-std-sqrt-u32, plain-std-sqrt-f32 (baselines: the traditional map written with
-  std's f32::sqrt, from u32 or f32 pairs, not library code)";
+mappings: basu-owen, basu-owen-f32, square-root, square-root-f32, low-distortion,
+  low-distortion-f32, arvo, spherical-basu-owen (these two on the octant)";
 /// The largest count (the buffers do not grow with it; the time does).
 const MAX_COUNT: u64 = 1 << 32;
 const REPEATS: usize = 7;
@@ -89,6 +86,11 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
                 "throughput: unexpected arguments {rest:?}; usage: throughput <mapping> [--count N]"
             )));
         }
+    };
+    let mapping = &match *mapping {
+        "uniform" => "square-root",
+        "uniform-f32" => "square-root-f32",
+        other => other,
     };
     if !MAPPINGS.contains(mapping) {
         return Err(unknown(mapping)); // before generating a possibly large input
@@ -135,10 +137,10 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
                 });
             })
         }
-        "uniform" | "low-distortion" => {
+        "square-root" | "low-distortion" => {
             let pairs: Vec<[u32; 2]> = samples.chunks_exact(2).map(|p| [p[0], p[1]]).collect();
             let mut out = vec![basu_owen::sample(0); pairs.len()];
-            let slice_fn = if *mapping == "uniform" {
+            let slice_fn = if *mapping == "square-root" {
                 <trisample::SquareRoot as trisample::Mapping>::sample_slice
             } else {
                 <trisample::LowDistortion as trisample::Mapping>::sample_slice
@@ -149,37 +151,17 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
                 });
             })
         }
-        "plain-std-sqrt-u32" => {
-            let pairs: Vec<[u32; 2]> = samples.chunks_exact(2).map(|p| [p[0], p[1]]).collect();
-            let mut out = vec![[0.0f32; 3]; pairs.len()];
-            time(&mut || {
-                chunks(count, chunk, |n| {
-                    for (o, &p) in black_box(&mut out[..n])
-                        .iter_mut()
-                        .zip(black_box(&pairs[..n]))
-                    {
-                        *o = plain_std_sqrt_u32(p);
-                    }
-                });
-            })
-        }
-        "uniform-f32" | "low-distortion-f32" | "plain-std-sqrt-f32" => {
+        "square-root-f32" | "low-distortion-f32" => {
             let pairs: Vec<[f32; 2]> = samples
                 .chunks_exact(2)
                 .map(|p| [sample_to_f32(p[0]), sample_to_f32(p[1])])
                 .collect();
             let mut out = vec![[0.0f32; 3]; pairs.len()];
             // Each arm names its function directly, so the loop inlines it.
-            if *mapping == "uniform-f32" {
+            if *mapping == "square-root-f32" {
                 time(&mut || {
                     chunks(count, chunk, |n| {
                         f32_loop(&pairs[..n], &mut out[..n], square_root::sample_f32)
-                    })
-                })
-            } else if *mapping == "plain-std-sqrt-f32" {
-                time(&mut || {
-                    chunks(count, chunk, |n| {
-                        f32_loop(&pairs[..n], &mut out[..n], plain_std_sqrt_f32)
                     })
                 })
             } else {
@@ -242,26 +224,6 @@ fn f32_loop(pairs: &[[f32; 2]], out: &mut [[f32; 3]], map: impl Fn([f32; 2]) -> 
     for (o, &p) in black_box(out).iter_mut().zip(black_box(pairs)) {
         *o = map(p);
     }
-}
-
-/// BASELINE, not library code: the traditional square-root map as a user with std
-/// writes it from two raw `u32` samples (`(u >> 8) as f32 * 2^-24`, std's `f32::sqrt`).
-/// The same function as `lab/benches/common/ports.rs`.
-#[inline(always)]
-fn plain_std_sqrt_u32(u: [u32; 2]) -> [f32; 3] {
-    let u0 = (u[0] >> 8) as f32 * (1.0 / 16_777_216.0);
-    let u1 = (u[1] >> 8) as f32 * (1.0 / 16_777_216.0);
-    let su = u0.sqrt();
-    let b1 = u1 * su;
-    [1.0 - su, b1, su - b1]
-}
-
-/// BASELINE, not library code: the same map from `f32` samples in `[0, 1)`.
-#[inline(always)]
-fn plain_std_sqrt_f32(u: [f32; 2]) -> [f32; 3] {
-    let su = u[0].sqrt();
-    let b1 = u[1] * su;
-    [1.0 - su, b1, su - b1]
 }
 
 fn unknown(mapping: &str) -> Error {

@@ -1,4 +1,4 @@
-//! `sample mesh` as a user runs it: the line format, points in the triangle they name,
+//! `trisample mesh` as a user runs it: the line format, points in the triangle they name,
 //! each triangle's share of a set within one (against plain `f64` areas), one
 //! randomization per set, `--random`, `--exact`, and a message and exit status for every
 //! bad file.
@@ -249,7 +249,7 @@ fn every_bad_file_is_named_with_its_problem() {
     ] {
         let out = run(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
-        assert!(String::from_utf8_lossy(&out.stderr).contains("sample mesh --help"));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("trisample mesh --help"));
     }
     let help = run(&["--help"]);
     assert!(help.status.success());

@@ -1,4 +1,4 @@
-//! `sample throughput`: the output contract (last line `ns_per_sample X`) and its errors.
+//! `trisample throughput`: the output contract (last line `ns_per_sample X`) and its errors.
 //! This checks the interface only; speed itself is shown by the benches, not by tests.
 
 mod common;
@@ -14,14 +14,15 @@ fn every_mapping_ends_with_a_positive_ns_per_sample() {
     for mapping in [
         "basu-owen",
         "basu-owen-f32",
-        "uniform",
-        "uniform-f32",
+        "square-root",
+        "square-root-f32",
         "low-distortion",
         "low-distortion-f32",
         "arvo",
         "spherical-basu-owen",
-        "plain-std-sqrt-u32",
-        "plain-std-sqrt-f32",
+        // 0.1's names: undocumented aliases.
+        "uniform",
+        "uniform-f32",
     ] {
         let out = run(&["throughput", mapping, "--count", "1000"]);
         assert!(out.status.success(), "{mapping}: {out:?}");

@@ -29,7 +29,7 @@ const PAIRS: &str = "0 0\n4294967295 4294967295\n123 456789\n2147483648 1\n";
 fn planar_maps_print_exact_decimals_and_invert_back() {
     for (name, sample, invert) in [
         (
-            "uniform",
+            "square-root",
             square_root::sample as fn([u32; 2]) -> Barycentric,
             square_root::invert as fn(Barycentric) -> [u32; 2],
         ),
@@ -100,7 +100,7 @@ fn spherical_maps_print_unit_directions_that_parse_back_exactly() {
 fn malformed_lines_stop_with_the_line_number_and_status_1() {
     for (args, input, message) in [
         (
-            &["map", "uniform"][..],
+            &["map", "square-root"][..],
             "1 2\n3\n",
             "line 2: expected 2 value(s), found 1",
         ),
@@ -110,7 +110,7 @@ fn malformed_lines_stop_with_the_line_number_and_status_1() {
             "line 1: `4294967296` is out of range",
         ),
         (
-            &["invert", "uniform"][..],
+            &["invert", "square-root"][..],
             "0.5 0.5 0.5\n",
             "line 1: b0 + b1 + b2 is not exactly 1",
         ),
@@ -153,4 +153,16 @@ fn bad_triangles_are_usage_errors() {
         );
         assert!(o.stdout.is_empty());
     }
+}
+
+/// `uniform`, 0.1's name for the square-root map, still works (undocumented alias) and
+/// gives the same output; the usage no longer names it.
+#[test]
+fn uniform_is_an_undocumented_alias_of_square_root() {
+    let a = run(&["map", "uniform"], PAIRS);
+    let b = run(&["map", "square-root"], PAIRS);
+    assert!(a.status.success() && b.status.success());
+    assert_eq!(a.stdout, b.stdout);
+    let help = run(&["--help"], "");
+    assert!(!String::from_utf8(help.stdout).unwrap().contains("uniform"));
 }

@@ -1,4 +1,4 @@
-//! `sample points` as a user runs it: line format, values checked against independent
+//! `trisample points` as a user runs it: line format, values checked against independent
 //! references, one randomization per set, and errors.
 
 mod common;
@@ -254,7 +254,7 @@ fn bad_arguments_are_explained_with_a_nonzero_exit() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         assert!(err.contains(needle), "{args:?}: {err}");
-        assert!(err.contains("sample points --help"), "{args:?}: {err}");
+        assert!(err.contains("trisample points --help"), "{args:?}: {err}");
         assert!(out.stdout.is_empty(), "{args:?}");
     }
 }

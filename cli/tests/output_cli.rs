@@ -1,7 +1,7 @@
 //! Issue 20: what `sample` does when its standard output goes away or fills up, and
 //! that its memory does not grow with `--count`.
 //!
-//! - A closed stdout (EPIPE, as `sample ... | head -c1`) ends the program quietly with
+//! - A closed stdout (EPIPE, as `trisample ... | head -c1`) ends the program quietly with
 //!   status 0, as `yes | head` does.
 //! - Any other write error (`/dev/full`: ENOSPC) prints one line naming the output and
 //!   exits 1; it never panics and never blames an input line.
@@ -53,7 +53,7 @@ fn commands(obj: &str) -> Vec<(Vec<String>, String)> {
         (args(&["throughput", "--help"]), String::new()),
         (args(&["map", "basu-owen"]), samples.clone()),
         (args(&["invert", "basu-owen"]), barycentric.clone()),
-        (args(&["map", "uniform"]), pairs.clone()),
+        (args(&["map", "square-root"]), pairs.clone()),
         (args(&["invert", "low-distortion"]), barycentric),
         (args(&["map", "spherical", "--tri", octant]), pairs),
         (
@@ -126,7 +126,7 @@ fn a_closed_stdout_ends_every_command_quietly_with_status_0() {
 
 #[test]
 fn a_reader_that_stops_early_ends_every_command_quietly() {
-    // `sample ... | head -c1`: the reader takes one byte, then goes away.
+    // `trisample ... | head -c1`: the reader takes one byte, then goes away.
     let obj = write_obj("early.obj", MESH);
     for (args, stdin) in commands(obj.to_str().unwrap()) {
         let (mut reader, writer) = std::io::pipe().unwrap();
@@ -164,7 +164,7 @@ fn a_full_stdout_is_one_line_naming_the_output_and_status_1() {
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
         assert_eq!(
-            stderr, "sample: error writing to standard output: No space left on device\n",
+            stderr, "tritrisample: error writing to standard output: No space left on device\n",
             "{args:?}"
         );
     }
@@ -270,7 +270,7 @@ fn timing_modes_use_fixed_buffers() {
     let obj = obj.to_str().unwrap();
     for args in [
         &["throughput", "basu-owen", "--count", "16777216"][..],
-        &["throughput", "uniform", "--count", "8388608"],
+        &["throughput", "square-root", "--count", "8388608"],
         &["mesh", "--obj", obj, "--count", "8388608", "--throughput"],
         &[
             "mesh",

@@ -1,23 +1,25 @@
-//! `sample`: the command-line face of trisample.
+//! `trisample`: the command-line face of the crate (`cargo install --path cli`).
 //!
 //! ```text
-//! cargo run --release --example sample -- map basu-owen      < u32 per line  → b0 b1 b2
-//! cargo run --release --example sample -- invert basu-owen   < b0 b1 b2      → u32
-//! cargo run --release --example sample -- map uniform         < u0 u1         → b0 b1 b2
-//! cargo run --release --example sample -- map spherical --tri "1 0 0 0 1 0 0 0 1" < u0 u1 → x y z
-//! cargo run --release --example sample -- points vdc4 --count 16 --sets 2 --owen4
-//! cargo run --release --example sample -- throughput basu-owen [--count N]
-//! cargo run --release --example sample -- mesh --obj bunny.obj --count 1024 --sets 4
-//! cargo run --release --example sample -- --help   # also `map --help`, `points --help`, …
+//! trisample map basu-owen      < u32 per line  → b0 b1 b2
+//! trisample invert basu-owen   < b0 b1 b2      → u32
+//! trisample map square-root    < u0 u1         → b0 b1 b2
+//! trisample map spherical --tri "1 0 0 0 1 0 0 0 1" < u0 u1 → x y z
+//! trisample points vdc4 --count 16 --sets 2 --owen4
+//! trisample throughput basu-owen [--count N]
+//! trisample mesh --obj bunny.obj --count 1024 --sets 4
+//! trisample --help   # also `map --help`, `points --help`, …
 //! ```
+//!
+//! (From a clone without installing: `cargo run --release -p trisample-cli -- …`.)
 //!
 //! Input is read line by line from stdin. A malformed or out-of-range line stops the
 //! tool with `line N: <problem>` on stderr and exit status 1. A usage error names what
 //! was wrong (and what was expected) on stderr and exits with status 2; `--help` (or
 //! `-h`) on any command prints its usage to stdout and exits with 0.
 //! Output is streamed (memory does not grow with `--count` or the input). A closed
-//! stdout (the reader has gone, as in `sample ... | head`) ends the tool quietly with
-//! status 0; any other write error prints `sample: error writing to standard output:
+//! stdout (the reader has gone, as in `trisample ... | head`) ends the tool quietly with
+//! status 0; any other write error prints `trisample: error writing to standard output:
 //! <reason>` and exits with 1. Nothing prints with `print!`/`eprint!`, which panic when
 //! the write fails.
 //! Fixed-point values are printed as exact decimals (a 0.32 value has at most 32
@@ -32,13 +34,13 @@ mod throughput_cmd;
 
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: sample <command> <mapping> [options]
+const USAGE: &str = "usage: trisample <command> <mapping> [options]
 commands:
   map basu-owen        read one u32 sample per line, print `b0 b1 b2` (exact decimals)
   invert basu-owen     read `b0 b1 b2` per line (decimals summing to exactly 1), print the u32
-  map uniform | low-distortion
+  map square-root | low-distortion
                        read `u0 u1` u32 pairs per line, print `b0 b1 b2` (exact decimals)
-  invert uniform | low-distortion
+  invert square-root | low-distortion
                        read `b0 b1 b2` per line (decimals summing to exactly 1), print `u0 u1`
   map spherical --tri \"ax ay az bx by bz cx cy cz\"
                        read `u0 u1` u32 pairs per line, print the unit direction `x y z`
@@ -48,16 +50,15 @@ commands:
                        read `x y z` per line, print `u0 u1` (u32)
   invert spherical-basu-owen --tri \"...\"
                        read `x y z` per line, print the u32
-  points <generator>   print sample points (see `sample points --help`)
+  points <generator>   print sample points (see `trisample points --help`)
   throughput <mapping> [--count N]
                        time the slice form over N generated inputs (default 2^20), print
-                       `ns_per_sample X` last; mappings: basu-owen, basu-owen-f32, uniform,
-                       uniform-f32, low-distortion, low-distortion-f32, arvo,
-                       spherical-basu-owen (both on the octant); baselines (not
-                       library code): plain-std-sqrt-u32, plain-std-sqrt-f32
+                       `ns_per_sample X` last; mappings: basu-owen, basu-owen-f32,
+                       square-root, square-root-f32, low-distortion, low-distortion-f32,
+                       arvo, spherical-basu-owen (both on the octant)
   mesh --obj FILE --count N [--sets K] [--seed S] [--owen4 | --exact | --random]
                        points on a whole OBJ mesh, `set index triangle b0 b1 b2 x y z`
-                       (see `sample mesh --help`)
+                       (see `trisample mesh --help`)
   help                 this text (also `--help` or `-h`, after any command)
 errors: a bad input line exits with status 1, a bad command line with status 2";
 
@@ -67,7 +68,7 @@ const COMMANDS: &[&str] = &["map", "invert", "points", "throughput", "mesh", "he
 /// What `map` and `invert` accept after the command.
 const MAPPINGS: &[&str] = &[
     "basu-owen",
-    "uniform",
+    "square-root",
     "low-distortion",
     "spherical",
     "spherical-basu-owen",
@@ -93,7 +94,7 @@ fn failure(f: io::Failure) -> ExitCode {
         io::Failure::Output(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         io::Failure::Output(e) => {
             io::eprint_line(&format!(
-                "sample: error writing to standard output: {}",
+                "tritrisample: error writing to standard output: {}",
                 io::describe(&e)
             ));
             ExitCode::from(1)
@@ -120,10 +121,10 @@ fn main() -> ExitCode {
         [] => {
             return usage_error(
                 &format!(
-                    "sample: missing the command; expected one of: {}",
+                    "trisample: missing the command; expected one of: {}",
                     COMMANDS.join(", ")
                 ),
-                "sample --help",
+                "trisample --help",
             );
         }
         ["help" | "--help" | "-h", ..] => return help(USAGE),
@@ -140,7 +141,7 @@ fn main() -> ExitCode {
             Ok(()) => Ok(()),
             Err(points_cmd::Error::Run(e)) => Err(e),
             Err(points_cmd::Error::Usage(message)) => {
-                return usage_error(&format!("points: {message}"), "sample points --help");
+                return usage_error(&format!("points: {message}"), "trisample points --help");
             }
         },
         ["mesh", rest @ ..] => {
@@ -151,7 +152,7 @@ fn main() -> ExitCode {
                 Ok(()) => Ok(()),
                 Err(mesh_cmd::Error::Run(f)) => Err(f),
                 Err(mesh_cmd::Error::Usage(message)) => {
-                    return usage_error(&format!("mesh: {message}"), "sample mesh --help");
+                    return usage_error(&format!("mesh: {message}"), "trisample mesh --help");
                 }
             }
         }
@@ -163,17 +164,17 @@ fn main() -> ExitCode {
                 Ok(()) => Ok(()),
                 Err(throughput_cmd::Error::Run(f)) => Err(f),
                 Err(throughput_cmd::Error::Usage(message)) => {
-                    return usage_error(&message, "sample throughput --help");
+                    return usage_error(&message, "trisample throughput --help");
                 }
             }
         }
         [other, ..] => {
             return usage_error(
                 &format!(
-                    "sample: unknown command '{other}'; expected one of: {}",
+                    "trisample: unknown command '{other}'; expected one of: {}",
                     COMMANDS.join(", ")
                 ),
-                "sample --help",
+                "trisample --help",
             );
         }
     };
@@ -185,13 +186,19 @@ fn main() -> ExitCode {
 
 /// `map`/`invert` with what follows: runs the command, or returns the usage error's exit.
 fn map_or_invert(command: &str, rest: &[&str]) -> Result<Result<(), io::Failure>, ExitCode> {
-    let help = format!("sample {command} --help");
+    let help = format!("trisample {command} --help");
     let expected = MAPPINGS.join(", ");
     let Some((&mapping, options)) = rest.split_first() else {
         return Err(usage_error(
             &format!("{command}: missing the mapping; expected one of: {expected}"),
             &help,
         ));
+    };
+    // `uniform`: 0.1's name for the square-root map, kept as an undocumented alias.
+    let mapping = if mapping == "uniform" {
+        "square-root"
+    } else {
+        mapping
     };
     if !MAPPINGS.contains(&mapping) {
         return Err(usage_error(
@@ -212,9 +219,9 @@ fn map_or_invert(command: &str, rest: &[&str]) -> Result<Result<(), io::Failure>
         return Ok(match (command, mapping) {
             ("map", "basu-owen") => basu_owen_cmd::map(),
             ("invert", "basu-owen") => basu_owen_cmd::invert(),
-            ("map", "uniform") => mappings_cmd::map_planar(&mappings_cmd::UNIFORM),
+            ("map", "square-root") => mappings_cmd::map_planar(&mappings_cmd::SQUARE_ROOT),
             ("map", _) => mappings_cmd::map_planar(&mappings_cmd::LOW_DISTORTION),
-            (_, "uniform") => mappings_cmd::invert_planar(&mappings_cmd::UNIFORM),
+            (_, "square-root") => mappings_cmd::invert_planar(&mappings_cmd::SQUARE_ROOT),
             _ => mappings_cmd::invert_planar(&mappings_cmd::LOW_DISTORTION),
         });
     }

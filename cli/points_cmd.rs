@@ -14,7 +14,7 @@ use trisample::generators::sobol::Sobol02;
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
 use trisample::generators::{GeneratorError, Sequence};
 
-pub const USAGE: &str = "usage: sample points <generator> --count N [--sets K] [--seed S] [--cp | --pixel X,Y | --xor | --owen2 | --owen4]
+pub const USAGE: &str = "usage: trisample points <generator> --count N [--sets K] [--seed S] [--cp | --pixel X,Y | --xor | --owen2 | --owen4]
 generators:
   1-D (prints `set index u`):      vdc2 (bit reversal), vdc4 (base-4 radical inverse), stratified, random
   2-D (prints `set index u0 u1`):  sobol, pmj02, pmj02bn, stratified2d (N a square), random2d
