@@ -38,7 +38,7 @@
 //! the samples `u` with `2·end_{i-1} ≤ u < 2·end_i` (a share `q_i = end_i - end_{i-1}`
 //! of `2^63`). Everything is deterministic and bit-identical on every target: an area
 //! is `½·|e0 × e1|` from the crate's one geometry kernel (the one
-//! [`Triangle::area`] uses, before its rounding to `f32`), with only correctly rounded
+//! [`Triangle::area`](crate::Triangle::area) uses, before its rounding to `f32`), with only correctly rounded
 //! IEEE-754 `f64` operations (subtraction, multiplication, fused multiply-add, addition,
 //! `sqrt`), in a fixed order, for `f32` positions (whose `f64` conversion is exact):
 //! each component of the cross product is rounded once (Kahan's FMA determinant), so thin
@@ -54,7 +54,7 @@
 //! [`Mesh::sample`] finds the triangle by binary search (`O(log T)`), rescales the
 //! offset of `u` inside the triangle's share to a full `u64`
 //! (`⌊(u - 2·end_{i-1})·2^64 / (2·q_i)⌋`, exact in `u128`) and maps it with
-//! [`basu_owen::sample_64`]; the world point is the convex combination of the
+//! [`basu_owen::sample_64`](crate::basu_owen::sample_64); the world point is the convex combination of the
 //! triangle's vertices with those exact weights (as in [`Triangle::point`] for `f32`,
 //! and exactly in `i128` with one rounding for `i32`, as in [`FixedTriangle::point`]
 //! but with the 64-bit weights). The share of triangle `i` is `2·q_i` sample values,
@@ -354,7 +354,7 @@ impl<'a, V: Vertex> Mesh<'a, V> {
     }
 
     /// The point of triangle `i` at the per-triangle sample `s`
-    /// ([`basu_owen::sample_64`] on its vertices); the first triangle for an index past
+    /// ([`basu_owen::sample_64`](crate::basu_owen::sample_64) on its vertices); the first triangle for an index past
     /// the end (not reachable from [`sample`](Self::sample)).
     #[must_use]
     pub fn sample_triangle(&self, triangle: usize, s: u64) -> MeshSample<V> {

@@ -187,7 +187,7 @@ pub trait Generator: Iterator + Sized {
     }
 
     /// Every remaining point in a `heapless::Vec` of capacity `N` (an endless
-    /// generator must be limited with `take` first): [`collect_heapless`].
+    /// generator must be limited with `take` first).
     ///
     /// # Errors
     /// [`GeneratorError::Length`] if there are more than `N` (`needed` is `N + 1`: the

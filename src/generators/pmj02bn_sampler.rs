@@ -74,8 +74,8 @@ impl<'t> Pmj02BnSampler<'t> {
     /// after the other; `seed` picks the 1-D samples' permutations.
     ///
     /// # Errors
-    /// [`GeneratorError::LengthError`] (`input`: the tables' length, `output`: the
-    /// next length that would do) if `sets` is 0, `tables` is empty, or `tables.len()`
+    /// [`GeneratorError::Length`] (`needed`: the next length that would do, `given`:
+    /// the tables' length) if `sets` is 0, `tables` is empty, or `tables.len()`
     /// is not a multiple of `sets`.
     pub fn new(tables: &'t [[u32; 2]], sets: usize, seed: u32) -> Result<Self, GeneratorError> {
         if sets == 0 || tables.is_empty() || !tables.len().is_multiple_of(sets) {
@@ -96,7 +96,7 @@ impl<'t> Pmj02BnSampler<'t> {
     }
 
     /// Fills `tables` with `sets` pmj02bn sequences of `tables.len() / sets` points,
-    /// sequence `s` from seed `seed + s` ([`pmj::fill`]); `scratch` needs
+    /// sequence `s` from seed `seed + s` ([`pmj::points_into`]); `scratch` needs
     /// [`pmj::scratch_words`]`(tables.len() / sets, Variant::Pmj02Bn)` words.
     ///
     /// # Errors

@@ -5,14 +5,14 @@
 //! `b1 = u1 - b0`; below it `b1 = u1/2`, `b0 = u0 - b1`; `b2 = 1 - b0 - b1`. Each half of
 //! the square maps linearly (Jacobian `1/2`) onto the whole triangle, so the density is
 //! uniform, `2` on the reference triangle `A = (1, 0)`, `B = (0, 1)`, `C = (0, 0)`, and
-//! square cells stay nearly square (unlike the square root of [`uniform`](super::uniform)).
+//! square cells stay nearly square (unlike the square root of [`square_root`](super::square_root)).
 //!
 //! | function | direction | arithmetic |
 //! |---|---|---|
 //! | [`sample`] / [`invert`] | `[u32; 2]` ↔ [`Barycentric`] | exact: a shift and subtractions |
 //! | [`sample_f32`] / [`invert_f32`] | `[f32; 2]` ↔ `[f32; 3]` | `f32`, pbrt-v4's formulas |
 //! | [`pdf`] | density | `2` |
-//! | [`LowDistortion`]`::{sample_slice, invert_slice}` ([`Mapping`](crate::Mapping)) | slices | the scalar maps over slices |
+//! | [`LowDistortion`](crate::LowDistortion)`::{sample_slice, invert_slice}` ([`Mapping`](crate::Mapping)) | slices | the scalar maps over slices |
 //!
 //! # Exactness of the fixed-point map
 //!

@@ -10,7 +10,7 @@
 //! | [`sample`] / [`invert`] | `[u32; 2]` ↔ [`Barycentric`] | integers, exact integer square root |
 //! | [`sample_f32`] / [`invert_f32`] | `[f32; 2]` ↔ `[f32; 3]` | `f32` (`libm::sqrtf`, or std's with the `std` feature), pbrt's formula |
 //! | [`pdf`] | density | `2` |
-//! | [`SquareRoot`]`::{sample_slice, invert_slice}` ([`Mapping`](crate::Mapping)) | slices | the scalar maps over slices |
+//! | [`SquareRoot`](crate::SquareRoot)`::{sample_slice, invert_slice}` ([`Mapping`](crate::Mapping)) | slices | the scalar maps over slices |
 //!
 //! # Rounding of the fixed-point map
 //!

@@ -10,9 +10,9 @@
 //! | function | direction | arithmetic |
 //! |---|---|---|
 //! | [`sample`] / [`invert`] | `u32` ↔ [`Barycentric`] | exact, branch-free, loop-free |
-//! | [`sample_64`] / [`invert_64`] | `u64` ↔ [`Barycentric64`] | same, 32 digits |
+//! | [`sample_64`] / [`invert_64`] | `u64` ↔ [`Barycentric64`](crate::Barycentric64) | same, 32 digits |
 //! | [`sample_f32`] / [`invert_f32`] | `f32` ↔ `[f32; 3]` | façade over the integer maps |
-//! | [`sample_64_f64`] | `f64` → `[f64; 3]` | façade over the 64-bit map |
+//! | [`sample_64_f64`] / [`invert_64_f64`] | `f64` ↔ `[f64; 3]` | façade over the 64-bit map |
 //! | [`pdf`] | density | `2` w.r.t. area, uniform over the cells |
 //! | [`BasuOwen`]`::{sample_slice, invert_slice}`, [`BasuOwen64`]`::…` ([`Mapping`]) | slices | blocked 16-bit lanes / the scalar maps |
 //! | [`sample_f32_slice`] | `f32` slice | [`sample_f32`], blocked |
