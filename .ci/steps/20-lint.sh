@@ -5,3 +5,4 @@ set -euo pipefail
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --all-features -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --all-features
+python3 tools/check_docs.py

@@ -1,0 +1,188 @@
+#!/usr/bin/env python3
+"""Check that the docs name only files that exist and none of the removed 0.1 names.
+
+Scans README.md, docs/*.md and the newest section of CHANGELOG.md (the first `## `
+section; of it only the link targets, since a changelog's prose records where things
+were when they changed, and older sections are history):
+
+- **files**: relative markdown link targets (`[text](../src/lib.rs)`, resolved against
+  the page's directory; URLs and `#anchors` are skipped) and repository paths in
+  backticks, inline or in fenced blocks (`src/...`, `tests/...`, `platforms/...`,
+  `lab/...`, `cli/...`, `tools/...`, `.ci/...`, `fuzz/...`, `docs/...`,
+  `examples/...`), resolved against the repository root. Paths with placeholders or
+  globs (`<target>`, `*`, `...`) are skipped, `{a,b}` is expanded, and generated
+  outputs (under `target/`, the C libraries in `platforms/c/lib/`, the wasm builds)
+  are not required to exist.
+- **old names** (README.md and docs/*.md only; the CHANGELOG's migration table names
+  them on purpose): the items and commands removed in 0.2 (issue 21), e.g.
+  `uniform::`, `examples/sample`, `--example sample`, `pmj::fill`. A page may record
+  history that names them between the lines `<!-- check_docs: history -->` and
+  `<!-- check_docs: end -->` (files named there must still exist).
+
+Prints every problem as `file:line: ...` and exits with 1 if there is any.
+Usage: python3 tools/check_docs.py  (stdlib only; run from anywhere)
+"""
+import re
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+PREFIXES = ("src", "tests", "platforms", "lab", "cli", "tools", ".ci", "fuzz", "docs",
+            "examples")
+
+# Generated outputs that the docs name but the tree does not hold.
+GENERATED = (
+    "target/",
+    "platforms/c/lib/",
+    "platforms/wasm/pkg/",
+    "platforms/npm/package/wasm/",
+    "fuzz/target/",
+    "fuzz/artifacts/",
+    "fuzz/corpus/",
+)
+
+# (regex, what to say). Removed in 0.2; see CHANGELOG.md for the replacements.
+OLD_NAMES = [
+    (r"\buniform::", "`uniform::` (now `square_root::`)"),
+    (r"examples/sample\b", "`examples/sample` (the CLI is `cli/`)"),
+    (r"--example sample\b", "`--example sample` (now `cargo run --release -p trisample-cli --`)"),
+    (r"\bfill_tables\b", "`fill_tables` (now `Pmj02BnSampler::tables_into`)"),
+    (r"\bpmj::fill\b", "`pmj::fill` (now `pmj::points_into`)"),
+    (r"\bto_vec\b", "`pmj::to_vec` (removed)"),
+    (r"\bLengthMismatch\b", "`LengthMismatch` (now `LengthError { needed, given }`)"),
+    (r"\bbarycentric_from_f32\b", "`barycentric_from_f32` (now `Barycentric::from_f32`)"),
+    (r"\bmapping::sample_slice\b", "`mapping::sample_slice` (now `Mapping::sample_slice`)"),
+    (r"\bmapping::invert_slice\b", "`mapping::invert_slice` (now `Mapping::invert_slice`)"),
+    (r"\bbasu_owen::(sample|invert)(_64)?_slice\b(?!_soa)",
+     "`basu_owen::*_slice` (now `BasuOwen::sample_slice` etc., `Mapping` methods)"),
+    (r"\bsquare_root::(sample|invert)_slice\b", "`square_root::*_slice` (now `SquareRoot::...`)"),
+    (r"\blow_distortion::(sample|invert)_slice\b",
+     "`low_distortion::*_slice` (now `LowDistortion::...`)"),
+    (r"\bSequence::first\b", "`Sequence::first` (now `iter_from(0).collect_heapless`)"),
+    (r"\bCapacityExceeded\b", "`CapacityExceeded` (now `GeneratorError::Length`)"),
+    (r"\bBufferTooSmall\b", "`BufferTooSmall` (now `MeshError::Length`)"),
+]
+
+# A markdown link target: `](target)` or `](<target>)`, and reference definitions.
+LINK = re.compile(r"\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
+REF_DEF = re.compile(r"^\s{0,3}\[[^\]]+\]:\s*<?(\S+?)>?(?:\s+.*)?$")
+INLINE_CODE = re.compile(r"(`+)(.+?)\1")
+PATH = re.compile(r"(?<![\w./-])((?:%s)/(?:[^\s`'\"(),;|{}]|\{[^{}\s`]*\})*)" % "|".join(
+    re.escape(p) for p in PREFIXES))
+
+
+def pages():
+    """(path, first line number, lines, whole page checked) for every scanned page; the
+    CHANGELOG section is checked for its link targets only."""
+    out = []
+    readme = ROOT / "README.md"
+    if readme.exists():
+        out.append((readme, 1, readme.read_text().splitlines(), True))
+    changelog = ROOT / "CHANGELOG.md"
+    if changelog.exists():
+        lines = changelog.read_text().splitlines()
+        starts = [i for i, l in enumerate(lines) if l.startswith("## ")]
+        if starts:
+            end = starts[1] if len(starts) > 1 else len(lines)
+            out.append((changelog, starts[0] + 1, lines[starts[0]:end], False))
+    for page in sorted((ROOT / "docs").glob("*.md")):
+        out.append((page, 1, page.read_text().splitlines(), True))
+    return out
+
+
+def expand(path):
+    """`a/{b,c}.rs` → [`a/b.rs`, `a/c.rs`]."""
+    m = re.search(r"\{([^{}]*)\}", path)
+    if not m:
+        return [path]
+    return [x for alt in m.group(1).split(",")
+            for x in expand(path[:m.start()] + alt + path[m.end():])]
+
+
+def skipped(path):
+    return (any(c in path for c in "<>*?$") or "..." in path or "…" in path
+            or path.startswith(GENERATED))
+
+
+def clean(path):
+    """Strips what follows a path in prose or code: `::item`, `:line`, `#anchor`, punctuation."""
+    path = path.split("::")[0].split("#")[0]
+    path = re.sub(r":\d+(-\d+)?$", "", path)
+    return path.rstrip(".:,;!")
+
+
+def exists(path):
+    return (ROOT / path).exists()
+
+
+def check():
+    problems = []
+    for page, first, lines, whole in pages():
+        name = page.relative_to(ROOT).as_posix()
+        fenced = False
+        history = False
+        for n, line in enumerate(lines, first):
+            where = f"{name}:{n}"
+            if line.lstrip().startswith(("```", "~~~")):
+                fenced = not fenced
+                continue
+            if "<!-- check_docs: history -->" in line:
+                history = True
+            elif "<!-- check_docs: end -->" in line:
+                history = False
+            if whole and not history:
+                for pattern, what in OLD_NAMES:
+                    if re.search(pattern, line):
+                        problems.append(f"{where}: old name {what}")
+            # Relative link targets (outside code).
+            if not fenced:
+                prose = INLINE_CODE.sub("", line)
+                targets = LINK.findall(prose)
+                m = REF_DEF.match(prose)
+                if m:
+                    targets.append(m.group(1))
+                for target in targets:
+                    if re.match(r"^[a-z][a-z0-9+.-]*:", target) or target.startswith("#"):
+                        continue
+                    target = target.split("#")[0].split("?")[0]
+                    if not target:
+                        continue
+                    resolved = (page.parent / target).resolve()
+                    try:
+                        rel = resolved.relative_to(ROOT).as_posix()
+                    except ValueError:
+                        problems.append(f"{where}: link outside the repository: {target}")
+                        continue
+                    if skipped(rel):
+                        continue
+                    if not resolved.exists():
+                        problems.append(f"{where}: link to a missing file: {target}")
+            # Repository paths in code (inline spans, or the whole line in a fence).
+            if not whole:
+                continue
+            spans = [line] if fenced else [m.group(2) for m in INLINE_CODE.finditer(line)]
+            for span in spans:
+                for raw in PATH.findall(span):
+                    raw = clean(raw)
+                    if skipped(raw) or raw.rstrip("/") in PREFIXES:
+                        continue
+                    for path in expand(raw):
+                        if not skipped(path) and not exists(path):
+                            problems.append(f"{where}: names a missing file: {path}")
+    return problems
+
+
+def main():
+    problems = check()
+    for p in problems:
+        print(p)
+    if problems:
+        print(f"check_docs: {len(problems)} problem(s)", file=sys.stderr)
+        return 1
+    print("check_docs: every file the docs name exists; no removed names")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
