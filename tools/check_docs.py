@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Check that the docs name only files that exist and none of the removed 0.1 names.
 
-Scans README.md, docs/*.md and the newest section of CHANGELOG.md (the first `## `
-section; of it only the link targets, since a changelog's prose records where things
-were when they changed, and older sections are history):
+Scans README.md, docs/*.md and the newest release section of CHANGELOG.md (with the
+`[Unreleased]` section above it, if any; older sections describe history and may name
+files and items that are gone):
 
 - **files**: relative markdown link targets (`[text](../src/lib.rs)`, resolved against
   the page's directory; URLs and `#anchors` are skipped) and repository paths in
@@ -73,8 +73,7 @@ PATH = re.compile(r"(?<![\w./-])((?:%s)/(?:[^\s`'\"(),;|{}]|\{[^{}\s`]*\})*)" % 
 
 
 def pages():
-    """(path, first line number, lines, whole page checked) for every scanned page; the
-    CHANGELOG section is checked for its link targets only."""
+    """(path, first line number, lines, check old names) for every scanned page."""
     out = []
     readme = ROOT / "README.md"
     if readme.exists():
@@ -82,10 +81,14 @@ def pages():
     changelog = ROOT / "CHANGELOG.md"
     if changelog.exists():
         lines = changelog.read_text().splitlines()
-        starts = [i for i, l in enumerate(lines) if l.startswith("## ")]
-        if starts:
-            end = starts[1] if len(starts) > 1 else len(lines)
-            out.append((changelog, starts[0] + 1, lines[starts[0]:end], False))
+        starts = [i for i, l in enumerate(lines) if l.startswith("## ")] + [len(lines)]
+        # The newest section, and the release below it while that is `[Unreleased]`.
+        last = 0
+        while last + 1 < len(starts) - 1 and "unreleased" in lines[starts[last]].lower():
+            last += 1
+        if len(starts) > 1:
+            section = lines[starts[0]:starts[last + 1]]
+            out.append((changelog, starts[0] + 1, section, False))
     for page in sorted((ROOT / "docs").glob("*.md")):
         out.append((page, 1, page.read_text().splitlines(), True))
     return out
@@ -118,7 +121,7 @@ def exists(path):
 
 def check():
     problems = []
-    for page, first, lines, whole in pages():
+    for page, first, lines, old_names in pages():
         name = page.relative_to(ROOT).as_posix()
         fenced = False
         history = False
@@ -131,7 +134,7 @@ def check():
                 history = True
             elif "<!-- check_docs: end -->" in line:
                 history = False
-            if whole and not history:
+            if old_names and not history:
                 for pattern, what in OLD_NAMES:
                     if re.search(pattern, line):
                         problems.append(f"{where}: old name {what}")
@@ -159,8 +162,6 @@ def check():
                     if not resolved.exists():
                         problems.append(f"{where}: link to a missing file: {target}")
             # Repository paths in code (inline spans, or the whole line in a fence).
-            if not whole:
-                continue
             spans = [line] if fenced else [m.group(2) for m in INLINE_CODE.finditer(line)]
             for span in spans:
                 for raw in PATH.findall(span):
