@@ -17,7 +17,7 @@ use trisample::{FixedTriangle, Triangle};
 fn the_issue_cases_have_their_exact_areas() {
     // Area 0, degenerate, pdf 0 and an inverse of 0xffffffff before the kernel.
     let thin = [[1.0, 0.0, 0.0], [1.0, 1e-9, 0.0], [0.0, 0.0, 0.0]];
-    check_f32(thin, "issue");
+    assert!(check_f32(thin, "issue").abs() < 1e-6);
     assert!(!Triangle::new(thin).unwrap().is_degenerate());
     let t = Triangle::new(thin).unwrap();
     for u in [0x1234_5678, 0x8000_0000, 0xdead_beef, 0] {
@@ -59,7 +59,9 @@ fn random_thin_triangles_are_within_the_derived_bound() {
         }
         let order = rng.random_range(0..3);
         let v = [v[order], v[(order + 1) % 3], v[(order + 2) % 3]];
-        check_f32(v, "random");
+        let err = check_f32(v, "random");
+        // The issue's acceptance: within 1e-6 for height/base down to 1e-9.
+        assert!(err.abs() < 1e-6, "{v:?}: {err:e}");
         assert!(!Triangle::new(v).unwrap().is_degenerate());
     }
 }

@@ -80,7 +80,9 @@ fn f32_bound(v: [[f32; 3]; 3], s: &BigInt) -> f64 {
     2f64.powi(-24) + (5.5 + 3.0 * k) * 2f64.powi(-53)
 }
 
-pub fn check_f32(v: [[f32; 3]; 3], what: &str) {
+/// Returns the relative error of `Triangle::area` (0 for a subnormal area, checked
+/// absolutely).
+pub fn check_f32(v: [[f32; 3]; 3], what: &str) -> f64 {
     let s = twice_area_squared(v.map(|p| p.map(scaled)));
     let t = Triangle::new(v).unwrap();
     let bound = f32_bound(v, &s);
@@ -102,7 +104,7 @@ pub fn check_f32(v: [[f32; 3]; 3], what: &str) {
             abs <= 2f64.powi(-150) * (1.0 + 1e-9),
             "{what} {v:?}: {abs:e}"
         );
-        return;
+        return 0.0;
     }
     let err = relative_error(t.area().into(), &s, 4 * 149);
     assert!(
@@ -110,9 +112,8 @@ pub fn check_f32(v: [[f32; 3]; 3], what: &str) {
         "{what} {v:?}: area {} off by {err:e} > {bound:e}",
         t.area()
     );
-    // The acceptance: within 1e-6 for height/base down to 1e-9.
-    assert!(err.abs() < 1e-6, "{what} {v:?}: {err:e}");
     assert!(!t.is_degenerate() && t.pdf() > 0.0);
+    err
 }
 
 /// The f32 checks for any finite vertices: the exact area's zero (degenerate), its
@@ -144,7 +145,7 @@ pub fn check_f32_any(v: [[f32; 3]; 3]) {
         assert_eq!(t.pdf(), 0.0);
         return;
     }
-    check_f32(v, "any");
+    let _ = check_f32(v, "any");
 }
 
 /// `FixedTriangle::area` (and a one-triangle `Mesh`'s) within `6·2^-53` of the exact
