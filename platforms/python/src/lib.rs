@@ -259,23 +259,24 @@ fn randomization(kind: &str, parameter: u32) -> PyResult<Randomization> {
     })
 }
 
-/// Points `0 .. n` of a sequence (`w` words a point) into `out` (`n·w` words).
-fn sequence<S>(py: Python<'_>, s: S, out: &mut [u32], w: usize) -> PyResult<()>
+/// Points `start .. start + n` of a sequence (`w` words a point) into `out` (`n·w`
+/// words).
+fn sequence<S>(py: Python<'_>, s: S, start: u32, out: &mut [u32], w: usize) -> PyResult<()>
 where
     S: Sequence + Sync,
     S::Point: Into<Words>,
 {
     let n = out.len() / w;
-    if out.len() % w != 0 || n as u64 > 1 << 32 {
+    if out.len() % w != 0 || u64::from(start) + n as u64 > 1 << 32 {
         return Err(value_error(format!(
-            "count: {n} points is more than the 2^32 of a sequence"
+            "count: points {start} .. {start} + {n} run past the 2^32 of a sequence"
         )));
     }
-    let mut start = 0u64;
+    let mut start = u64::from(start);
     for c in out.chunks_mut(CHUNK * w) {
         py.detach(|| {
             for (k, o) in c.chunks_exact_mut(w).enumerate() {
-                // start + k < n ≤ 2^32: a u32 index.
+                // start + k < start + n ≤ 2^32: a u32 index.
                 let i = u32::try_from(start + k as u64).unwrap_or(u32::MAX);
                 match s.point(i).into() {
                     Words::One(x) => o[0] = x,
@@ -307,28 +308,30 @@ impl From<[u32; 2]> for Words {
     }
 }
 
-/// Base-4 van der Corput points `0 .. len(out)`, randomized.
+/// Base-4 van der Corput points `start .. start + len(out)`, randomized.
 #[pyfunction]
 fn van_der_corput4(
     py: Python<'_>,
     kind: &str,
     parameter: u32,
+    start: u32,
     mut out: PyReadwriteArray1<'_, u32>,
 ) -> PyResult<()> {
     let r = randomization(kind, parameter)?;
-    sequence(py, VanDerCorput4::randomized(r), slice_mut(&mut out, "out")?, 1)
+    sequence(py, VanDerCorput4::randomized(r), start, slice_mut(&mut out, "out")?, 1)
 }
 
-/// Sobol′ (0, 2) points `0 .. len(out) / 2`, randomized.
+/// Sobol′ (0, 2) points `start .. start + len(out) / 2`, randomized.
 #[pyfunction]
 fn sobol02(
     py: Python<'_>,
     kind: &str,
     parameter: u32,
+    start: u32,
     mut out: PyReadwriteArray1<'_, u32>,
 ) -> PyResult<()> {
     let r = randomization(kind, parameter)?;
-    sequence(py, Sobol02::randomized(r), slice_mut(&mut out, "out")?, 2)
+    sequence(py, Sobol02::randomized(r), start, slice_mut(&mut out, "out")?, 2)
 }
 
 /// The pmj02 (or pmj02bn) set of `len(out) / 2` points for `seed`.

@@ -83,7 +83,7 @@ def _integers(name, x, lo, hi, what, error=ValueError):
     a = _array(name, x)
     kind = a.dtype.kind
     if a.dtype == np.uint32 and lo == 0 and hi == _U32_MAX:
-        return np.ascontiguousarray(a)
+        return np.asarray(a, order="C")
     if kind == "O":
         flat = a.ravel()
         for k, v in enumerate(flat):
@@ -110,7 +110,7 @@ def _integers(name, x, lo, hi, what, error=ValueError):
         k = int(np.flatnonzero((a < lo) | (a > hi))[0])
         v = int(a.ravel()[k])
         raise error(f"{_where(name, a.shape, k)} = {v} is out of range: {what}")
-    return np.ascontiguousarray(a, dtype=np.uint32)
+    return np.asarray(a, dtype=np.uint32, order="C")
 
 
 def _u32_words(name, x, what="samples are integers in 0..2^32 (u / 2^32, uint32)"):
@@ -124,7 +124,7 @@ def _floats32(name, x):
     (:func:`_not_finite`)."""
     a = _array(name, x)
     if a.dtype == np.float32:
-        return a, np.ascontiguousarray(a)
+        return a, np.asarray(a, order="C")
     if a.size == 0 and a.dtype.kind in "biuf":
         return a, np.zeros(a.shape, dtype=np.float32)
     if a.dtype.kind != "f":
@@ -133,7 +133,7 @@ def _floats32(name, x):
             "uint32 sample words go to the integer forms (without _f32)"
         )
     with np.errstate(over="ignore", invalid="ignore"):
-        return a, np.ascontiguousarray(a, dtype=np.float32)
+        return a, np.asarray(a, dtype=np.float32, order="C")
 
 
 def _trailing(name, a, n, what):
@@ -416,40 +416,55 @@ def _randomization(randomization, seed, what):
     return randomization, seed
 
 
-def van_der_corput4(count, *, randomization=None, seed=0):
-    """The first ``count`` points of the base-4 van der Corput sequence (uint32
-    samples), randomized by ``randomization`` (None, ``"cranley-patterson"``,
-    ``"xor"``, ``"owen2"`` or ``"owen4"``) with parameter ``seed`` (a u32).
+def _start_count(start, count):
+    n = _count(count)
+    i = _int("start", start, 0, _U32_MAX, "a start index is an integer in 0..2^32")
+    if i + n > 1 << 32:
+        raise ValueError(
+            f"count = {n} from start = {i} runs past the 2^32 points of the sequence"
+        )
+    return i, n
 
-    ``count``: an integer in ``0..=2^32``. Through :func:`basu_owen_sample`, the first
-    ``4^k`` points fall one in each level-``k`` sub-triangle (with ``"owen4"`` too).
+
+def van_der_corput4(count, *, randomization=None, seed=0, start=0):
+    """``count`` points of the base-4 van der Corput sequence (uint32 samples), from
+    index ``start`` (default 0), randomized by ``randomization`` (None,
+    ``"cranley-patterson"``, ``"xor"``, ``"owen2"`` or ``"owen4"``) with parameter
+    ``seed`` (a u32; a seed without a randomization is a ``ValueError``).
+
+    ``count``: an integer, ``start + count <= 2^32``. Through :func:`basu_owen_sample`,
+    the first ``4^k`` points fall one in each level-``k`` sub-triangle (with
+    ``"owen4"`` too). A long sequence can be made in pieces: ``start`` picks up where
+    the last piece ended.
 
     >>> import trisample
     >>> trisample.van_der_corput4(4).tolist()
     [0, 1073741824, 2147483648, 3221225472]
     >>> len(trisample.van_der_corput4(16, randomization="owen4", seed=7))
     16
+    >>> trisample.van_der_corput4(2, start=2).tolist()
+    [2147483648, 3221225472]
     """
-    n = _count(count)
+    i, n = _start_count(start, count)
     r, s = _randomization(randomization, seed, "van_der_corput4")
     out = np.empty(n, dtype=np.uint32)
-    _trisample.van_der_corput4(r, s, out)
+    _trisample.van_der_corput4(r, s, i, out)
     return out
 
 
-def sobol02(count, *, randomization=None, seed=0):
-    """The first ``count`` points of the Sobol' (0, 2) sequence, shape ``(count, 2)``
-    uint32, randomized as in :func:`van_der_corput4` (each dimension with its own
-    parameter derived from ``seed``).
+def sobol02(count, *, randomization=None, seed=0, start=0):
+    """``count`` points of the Sobol' (0, 2) sequence from index ``start``, shape
+    ``(count, 2)`` uint32, randomized as in :func:`van_der_corput4` (each dimension
+    with its own parameter derived from ``seed``).
 
     >>> import trisample
     >>> trisample.sobol02(4).tolist()
     [[0, 0], [2147483648, 2147483648], [1073741824, 3221225472], [3221225472, 1073741824]]
     """
-    n = _count(count)
+    i, n = _start_count(start, count)
     r, s = _randomization(randomization, seed, "sobol02")
     out = np.empty((n, 2), dtype=np.uint32)
-    _trisample.sobol02(r, s, out.reshape(-1))
+    _trisample.sobol02(r, s, i, out.reshape(-1))
     return out
 
 
@@ -491,7 +506,7 @@ def _vertices(x):
             v = int(np.flatnonzero(~finite.all(axis=1))[0])
             raise ValueError(f"vertices[{v}] = {a[v].tolist()} has a NaN or infinite coordinate")
         with np.errstate(over="ignore"):
-            b = np.ascontiguousarray(a, dtype=np.float32)
+            b = np.asarray(a, dtype=np.float32, order="C")
         if not np.isfinite(b).all():
             v = int(np.flatnonzero(~np.isfinite(b).all(axis=1))[0])
             raise ValueError(f"vertices[{v}] = {a[v].tolist()} is beyond the float32 range")
@@ -504,7 +519,7 @@ def _vertices(x):
                 f"vertices[{v}] = {a[v].tolist()} is not exactly a float32 "
                 "(integer coordinates beyond 2^24): pass floats"
             )
-        return np.ascontiguousarray(b)
+        return np.asarray(b, order="C")
     raise TypeError(f"vertices must hold floats (float32 or float64), got dtype {a.dtype}")
 
 
