@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import numbers
 import operator
+import warnings
 
 import numpy as np
 
@@ -51,6 +52,9 @@ __all__ = [
 ]
 
 _U32_MAX = 0xFFFF_FFFF
+_RAGGED = getattr(
+    getattr(np, "exceptions", np), "VisibleDeprecationWarning", DeprecationWarning
+)
 _METHODS = ("cp", "owen4", "exact", "random")
 _RANDOMIZATIONS = ("none", "cranley-patterson", "xor", "owen2", "owen4")
 
@@ -71,8 +75,11 @@ def _array(name, x):
     if isinstance(x, np.ndarray):
         return x
     try:
-        return np.asarray(x)
-    except (ValueError, TypeError) as e:
+        with warnings.catch_warnings():
+            # numpy < 1.24 makes an object array of a ragged list, with this warning.
+            warnings.simplefilter("error", _RAGGED)
+            return np.asarray(x)
+    except (ValueError, TypeError, _RAGGED) as e:
         raise ValueError(f"{name}: not an array of numbers ({e})") from None
 
 
