@@ -22,14 +22,14 @@ cd "$work/user"
 npm init -y >/dev/null
 # The consumer's only dependencies: the tarball, and the type checker for the .d.ts.
 npm install --silent --no-audit --no-fund "$work/$tarball" typescript@5.6.3 >/dev/null
-cp "$here/test/golden.test.mjs" "$here/test/arguments.test.mjs" "$here/test/contract.test.mjs" \
+cp "$here/test/golden.test.mjs" "$here/test/arguments.test.mjs" "$here/test/contract.test.mjs" "$here/test/into.test.mjs" \
   "$here/test/consumer.mts" "$here/test/example.mjs" .
 node example.mjs | sed 's/^/npm: example.mjs: /' || { echo "npm: FAIL docs/javascript.md's example"; exit 1; }
 status=0
 # The contract suite's cases are read in place (tests/contract/README.md); CONTRACT may
 # name another file.
 GOLDEN="$root/tests/golden/vectors.txt" CONTRACT="${CONTRACT:-$root/tests/contract/cases.txt}" \
-  node --test golden.test.mjs arguments.test.mjs contract.test.mjs >node-test.log 2>&1 || status=1
+  node --test golden.test.mjs arguments.test.mjs contract.test.mjs into.test.mjs >node-test.log 2>&1 || status=1
 grep -E '^# (tests|pass|fail|skipped) ' node-test.log | sed 's/^/npm: node --test: /'
 grep -E '^ *# contract: ' node-test.log | sed 's/^ *# /npm: /' || true
 [ $status = 0 ] || tail -40 node-test.log

@@ -10,11 +10,13 @@
  * 1..=65536), -10 SCRATCH_TOO_SMALL and -11 NO_VALID_STRATUM (pmj02; never seen), -12
  * INVALID_ARGUMENT (an argument outside its domain: a sample or index that is not an
  * integer in 0..2^32, a count that is not a non-negative integer, a non-number, a seed
- * outside 0..2^64, an unknown name or option). -1, -2 and -4 (NULL, alignment, overlap)
- * cannot happen in JS.
+ * outside 0..2^64, an unknown name or option), -4 OVERLAP (an `…Into` form given views
+ * of `ts.memory` whose input and output overlap). -1 and -2 (NULL, alignment) cannot
+ * happen in JS.
  */
 export declare const ErrorCode: {
   readonly LENGTH: -3;
+  readonly OVERLAP: -4;
   readonly NOT_A_POINT: -5;
   readonly NON_FINITE: -6;
   readonly ZERO_LENGTH: -7;
@@ -51,58 +53,110 @@ export interface SequenceOptions {
   parameter?: number;
 }
 
+/**
+ * The module's arena: 2^18 words of its linear memory that are the caller's. Views of it
+ * given to an `…Into` form are read and written in place (no copies); the package writes
+ * there only when asked to. The getters return the same view until the memory grows,
+ * then a new one: a view taken before a growth is detached (length 0). Nothing in the
+ * package or the module grows the memory; only a caller can, through `wasm`.
+ */
+export interface Memory {
+  /** Words in the arena (262,144: 65,536 samples and their 196,608 output words fit). */
+  readonly words: number;
+  /** The whole arena as u32 words. */
+  readonly u32: Uint32Array;
+  /** The same bytes as f32. */
+  readonly f32: Float32Array;
+  /** The module's memory itself. */
+  readonly wasm: WebAssembly.Memory;
+}
+
 /** Basu–Owen both ways: in both the core and the full module. */
 export interface Core {
-  /** Words in the module's reserved buffer (batches are chunked to fit). */
+  /** Words in the module's staging area (copied batches are chunked to fit). */
   readonly bufferWords: number;
-  /** u32 sample → raw U0.32 barycentrics [b0, b1, b2] (sum exactly 2^32). */
-  basuOwenSample(u: number): Uint32Array;
-  /** n samples → 3n raw words. */
+  /** The arena, for working in the module's memory. */
+  readonly memory: Memory;
+  /**
+   * u32 sample → raw U0.32 barycentrics [b0, b1, b2] (sum exactly 2^32): a fresh array,
+   * or written into `out` (exactly 3 words) and returned.
+   */
+  basuOwenSample(u: number, out?: Uint32Array): Uint32Array;
+  /** n samples → 3n raw words (a fresh array). */
   basuOwenSampleSlice(u: Numbers): Uint32Array;
+  /**
+   * n samples → 3n raw words written into `out` (exactly 3n), which is returned. Allocates
+   * nothing when `u` is a Uint32Array; in place when both are views of `memory`.
+   */
+  basuOwenSampleInto(u: Numbers, out: Uint32Array): Uint32Array;
   /** Raw [b0, b1, b2] → the sample whose cell holds it (throws unless they sum to 2^32). */
   basuOwenInvert(b: Numbers): number;
   basuOwenInvertSlice(b: Numbers): Uint32Array;
+  /** 3n raw words → n samples into `out` (exactly n). */
+  basuOwenInvertInto(b: Numbers, out: Uint32Array): Uint32Array;
 }
 
-/** Every family. */
+/**
+ * Every family. Each batch function has an `…Into` form that writes into a caller's
+ * typed array of exactly the output's length and returns it (in place for views of
+ * `memory`); each scalar map returning an array takes an optional `out` of its length.
+ */
 export interface Trisample extends Core {
   /** 64-bit sample (high, low words) → 3 coordinates as (high, low) word pairs. */
-  basuOwenSample64(hi: number, lo: number): Uint32Array;
+  basuOwenSample64(hi: number, lo: number, out?: Uint32Array): Uint32Array;
   basuOwenSample64Slice(u: Numbers): Uint32Array;
-  basuOwenInvert64(b: Numbers): Uint32Array;
-  basuOwenSampleF32(u: number): Float32Array;
+  basuOwenSample64Into(u: Numbers, out: Uint32Array): Uint32Array;
+  basuOwenInvert64(b: Numbers, out?: Uint32Array): Uint32Array;
+  basuOwenSampleF32(u: number, out?: Float32Array): Float32Array;
   basuOwenSampleF32Slice(u: Numbers): Float32Array;
+  basuOwenSampleF32Into(u: Numbers, out: Float32Array): Float32Array;
   basuOwenInvertF32(b: Numbers): number;
-  squareRootSample(u0: number, u1: number): Uint32Array;
+  squareRootSample(u0: number, u1: number, out?: Uint32Array): Uint32Array;
   squareRootSampleSlice(u: Numbers): Uint32Array;
-  squareRootInvert(b: Numbers): Uint32Array;
-  squareRootSampleF32(u0: number, u1: number): Float32Array;
-  squareRootInvertF32(b: Numbers): Float32Array;
-  lowDistortionSample(u0: number, u1: number): Uint32Array;
+  squareRootSampleInto(u: Numbers, out: Uint32Array): Uint32Array;
+  squareRootInvert(b: Numbers, out?: Uint32Array): Uint32Array;
+  squareRootSampleF32(u0: number, u1: number, out?: Float32Array): Float32Array;
+  squareRootInvertF32(b: Numbers, out?: Float32Array): Float32Array;
+  lowDistortionSample(u0: number, u1: number, out?: Uint32Array): Uint32Array;
   lowDistortionSampleSlice(u: Numbers): Uint32Array;
-  lowDistortionInvert(b: Numbers): Uint32Array;
-  lowDistortionSampleF32(u0: number, u1: number): Float32Array;
-  lowDistortionInvertF32(b: Numbers): Float32Array;
+  lowDistortionSampleInto(u: Numbers, out: Uint32Array): Uint32Array;
+  lowDistortionInvert(b: Numbers, out?: Uint32Array): Uint32Array;
+  lowDistortionSampleF32(u0: number, u1: number, out?: Float32Array): Float32Array;
+  lowDistortionInvertF32(b: Numbers, out?: Float32Array): Float32Array;
   /** World-space triangle: area (throws for a non-finite vertex). */
   triangleArea(v: Vertices): number;
   /** World-space points (3 floats each) for u32 samples (1 per point for basu-owen, 2 otherwise). */
   triangleSample(v: Vertices, samples: Numbers, mapping?: Mapping): Float32Array;
+  triangleSampleInto(v: Vertices, samples: Numbers, out: Float32Array, mapping?: Mapping): Float32Array;
   triangleInvert(v: Vertices, points: Numbers, mapping?: Mapping): Uint32Array;
+  triangleInvertInto(v: Vertices, points: Numbers, out: Uint32Array, mapping?: Mapping): Uint32Array;
   sphericalSolidAngle(v: Vertices): number;
   /** Arvo's map: 2 floats per sample → unit directions (3 floats). */
   sphericalSample(v: Vertices, samples: Numbers): Float32Array;
+  sphericalSampleInto(v: Vertices, samples: Numbers, out: Float32Array): Float32Array;
   /** One u32 per sample through the Basu–Owen cells → unit directions. */
   sphericalSampleBasuOwen(v: Vertices, samples: Numbers): Float32Array;
+  sphericalSampleBasuOwenInto(v: Vertices, samples: Numbers, out: Float32Array): Float32Array;
   sphericalInvert(v: Vertices, directions: Numbers): Float32Array;
+  sphericalInvertInto(v: Vertices, directions: Numbers, out: Float32Array): Float32Array;
   sphericalInvertBasuOwen(v: Vertices, directions: Numbers): Uint32Array;
+  sphericalInvertBasuOwenInto(v: Vertices, directions: Numbers, out: Uint32Array): Uint32Array;
   vanDerCorput2(n: number, options?: SequenceOptions): Uint32Array;
+  /** `out.length` points from `start` into `out`. */
+  vanDerCorput2Into(out: Uint32Array, options?: SequenceOptions): Uint32Array;
   vanDerCorput4(n: number, options?: SequenceOptions): Uint32Array;
+  vanDerCorput4Into(out: Uint32Array, options?: SequenceOptions): Uint32Array;
   /** n points of Sobol′ (0, 2), 2 words each. */
   sobol02(n: number, options?: SequenceOptions): Uint32Array;
-  /** n (a power of two in 1..=65536) pmj02 or pmj02bn points, 2 words each; seed in 0..2^64. */
-  pmj02(n: number, options?: { seed?: number; blueNoise?: boolean }): Uint32Array;
+  /** `out.length / 2` points into `out` (an even length). */
+  sobol02Into(out: Uint32Array, options?: SequenceOptions): Uint32Array;
+  /** n (a power of two in 1..=65536) pmj02 or pmj02bn points, 2 words each; seed a u32. */
+  pmj02(n: number, options?: { seed?: number | bigint; blueNoise?: boolean }): Uint32Array;
+  /** `out.length / 2` points (a power of two in 1..=65536) into `out`. */
+  pmj02Into(out: Uint32Array, options?: { seed?: number | bigint; blueNoise?: boolean }): Uint32Array;
   /** n outputs of PCG32 (O'Neill's pcg32, the crate's `Pcg32::new(seed, stream)`; stream defaults to 54). */
   pcg32(n: number, options?: { seed?: bigint | number; stream?: bigint | number }): Uint32Array;
+  pcg32Into(out: Uint32Array, options?: { seed?: bigint | number; stream?: bigint | number }): Uint32Array;
   /** The blue-noise Cranley–Patterson offset of pixel (x, y) in dimension dim. */
   blueNoiseOffset(x: number, y: number, dim: number): number;
 }

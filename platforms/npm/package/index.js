@@ -1,14 +1,16 @@
 // trisample for JavaScript: the Rust crate's wasm module (no allocator) behind typed
 // arrays. `const ts = await load();` in node or a browser (or `load(bytes)` with the
 // module's bytes). Every argument is checked first (a bad one throws a TrisampleError
-// naming it; nothing wraps). Inputs are copied into the module's reserved buffer,
-// outputs copied out: every function returns fresh typed arrays. Batches larger than
-// the buffer are processed in chunks.
+// naming it; nothing wraps). Inputs are copied into the module's staging area and
+// outputs copied out, in chunks: the plain and `…Slice` forms return fresh typed
+// arrays, the `…Into` forms fill the caller's. Views of the module's arena
+// (`ts.memory.u32`, `.f32`) given to an `…Into` form are used in place, no copies.
 
 // The error codes are the C library's (platforms/c/include/trisample.h,
 // `TRISAMPLE_ERROR_*`) for the same cause.
 export const ErrorCode = Object.freeze({
   LENGTH: -3,
+  OVERLAP: -4,
   NOT_A_POINT: -5,
   NON_FINITE: -6,
   ZERO_LENGTH: -7,
@@ -21,6 +23,7 @@ export const ErrorCode = Object.freeze({
 const E = ErrorCode;
 const MESSAGES = {
   [E.LENGTH]: 'a length is wrong or a count is out of range',
+  [E.OVERLAP]: 'an input and an output overlap in the module\'s memory',
   [E.NOT_A_POINT]: 'barycentric words must sum to exactly 2^32',
   [E.NON_FINITE]: 'a vertex coordinate is NaN or infinite',
   [E.ZERO_LENGTH]: 'a vertex is the zero vector',
@@ -155,64 +158,182 @@ async function bytesOf(file, source) {
   return response.arrayBuffer();
 }
 
+/** `out`: a `Out` (Uint32Array or Float32Array) of exactly `length` numbers. */
+function outArg(fn, out, Out, length) {
+  if (!(out instanceof Out)) throw invalid(fn, `out must be a ${Out.name}`, out);
+  if (out.length !== length) {
+    throw new TrisampleError(E.LENGTH, `${fn}: out must hold exactly ${length} numbers, got ${out.length}`);
+  }
+  return out;
+}
+/** `out` of a generator: a Uint32Array of any length that is a multiple of `width`. */
+function generatorOut(fn, out, width) {
+  if (!(out instanceof Uint32Array)) throw invalid(fn, 'out must be a Uint32Array', out);
+  lengthOf(fn, 'out', out, { width });
+  return out;
+}
+
 /** Instantiates a module and wraps what it exports. @internal */
 export async function instantiate(file, source) {
   const { instance } = await WebAssembly.instantiate(await bytesOf(file, source), {});
   const x = instance.exports;
-  const base = x.buffer() / 4;
-  const words = x.buffer_words();
-  const u32 = () => new Uint32Array(x.memory.buffer);
-  const f32 = () => new Float32Array(x.memory.buffer);
+  const base = x.buffer() / 4; // the buffer's first word in memory
+  const words = x.buffer_words(); // the staging area: the buffer's first `words` words
+  const arenaWords = x.arena_words(); // the caller's arena after it
+  const arenaByte = 4 * (base + words), arenaEnd = arenaByte + 4 * arenaWords;
+  // Views of the memory, made again only when it has grown (growing detaches the old
+  // ArrayBuffer and every view of it). Nothing in the package or the module grows it.
+  // (A detached view has length 0: that test is cheaper than reading memory.buffer.)
+  let buf, U, F, AU, AF;
+  const refresh = () => {
+    if (U === undefined || U.length === 0) {
+      buf = x.memory.buffer;
+      U = new Uint32Array(buf);
+      F = new Float32Array(buf);
+      AU = new Uint32Array(buf, arenaByte, arenaWords);
+      AF = new Float32Array(buf, arenaByte, arenaWords);
+    }
+  };
+  const u32 = () => (refresh(), U);
+  const f32 = () => (refresh(), F);
+  const viewOf = (a) => (a instanceof Float32Array ? f32() : u32());
+  // Staging subarrays, kept while their place, length and memory stay the same, so
+  // that repeated calls of one size make no new view objects.
+  const cache = [];
+  const staged = (view, at, len) => {
+    for (const c of cache) if (c[0] === view && c[1] === at && c[2] === len) return c[3];
+    const v = view.subarray(base + at, base + at + len);
+    if (cache.length >= 8) cache.shift();
+    cache.push([view, at, len, v]);
+    return v;
+  };
+  /** The word offset (from the buffer's start) of a view inside the arena, or -1. */
+  const arenaAt = (a) => {
+    refresh();
+    return a.buffer === buf && a.byteOffset >= arenaByte && a.byteOffset + a.byteLength <= arenaEnd
+      ? a.byteOffset / 4 - base
+      : -1;
+  };
   const check = (code) => {
     if (code < 0) throw new TrisampleError(code);
   };
 
-  // A batch: `input` (checked words, `inWidth` per item) through `fn(inOff, n, outOff)`
-  // into `outWidth` words per item, in chunks that fit the buffer after `reserved` words.
-  function batch(fn, input, inWidth, outWidth, Out, reserved = 0) {
+  // A batch into `out`: `input` (checked, a typed array; `inWidth` words per item)
+  // through `fn(inOff, n, outOff)` to `outWidth` words per item. Views of the arena
+  // (`ts.memory`) are passed in place; anything else is staged in chunks that fit the
+  // staging area after `reserved` words.
+  function run(fnName, fn, input, inWidth, out, outWidth, reserved = 0) {
     const n = input.length / inWidth;
-    const out = new Out(n * outWidth);
-    const chunk = Math.max(1, Math.floor((words - reserved) / (inWidth + outWidth)));
-    const view = Out === Float32Array ? f32 : u32;
-    const inView = input instanceof Float32Array ? f32 : u32;
+    const inAt = arenaAt(input), outAt = arenaAt(out);
+    if (inAt >= 0 && outAt >= 0) {
+      if (n > 0 && inAt < outAt + n * outWidth && outAt < inAt + n * inWidth) {
+        throw new TrisampleError(E.OVERLAP, `${fnName}: the input and out overlap in ts.memory`);
+      }
+      check(fn(inAt, n, outAt));
+      return out;
+    }
+    const perItem = (inAt < 0 ? inWidth : 0) + (outAt < 0 ? outWidth : 0);
+    const chunk = Math.max(1, Math.floor((words - reserved) / perItem));
     for (let k = 0; k < n; k += chunk) {
       const m = Math.min(chunk, n - k);
-      const inOff = reserved, outOff = reserved + m * inWidth;
-      inView().set(input.subarray(k * inWidth, (k + m) * inWidth), base + inOff);
+      let inOff = inAt + k * inWidth;
+      if (inAt < 0) {
+        inOff = reserved;
+        const part = m === n ? input : input.subarray(k * inWidth, (k + m) * inWidth);
+        viewOf(input).set(part, base + inOff);
+      }
+      const outOff = outAt >= 0 ? outAt + k * outWidth : reserved + (inAt < 0 ? m * inWidth : 0);
       check(fn(inOff, m, outOff));
-      out.set(view().subarray(base + outOff, base + outOff + m * outWidth), k * outWidth);
+      if (outAt < 0) out.set(staged(viewOf(out), outOff, m * outWidth), k * outWidth);
     }
     return out;
   }
-  const words1 = (fn, name, u) => Uint32Array.of(u32Arg(fn, name, u));
+  // One item (its `inWidth` words already at staging word 0): the result's `outWidth`
+  // words into `out` (checked first by the caller) or a fresh `Out`.
+  function one(fn, inWidth, outWidth, Out, out) {
+    check(fn(0, 1, inWidth));
+    const v = Out === Float32Array ? f32() : u32();
+    const o = out ?? new Out(outWidth);
+    for (let i = 0; i < outWidth; i++) o[i] = v[base + inWidth + i];
+    return o;
+  }
+  const maybeOut = (fn, out, Out, length) => (out === undefined ? undefined : outArg(fn, out, Out, length));
+  // The words of a checked triple (or sextuple) at staging word 0.
+  const put = (a) => viewOf(a).set(a, base);
+
+  const memory = {
+    /** Words in the arena. */
+    words: arenaWords,
+    /** A Uint32Array of the whole arena (remade if the memory ever grows). */
+    get u32() {
+      refresh();
+      return AU;
+    },
+    /** A Float32Array of the same bytes. */
+    get f32() {
+      refresh();
+      return AF;
+    },
+    /** The module's WebAssembly.Memory (the package never grows it). */
+    wasm: x.memory,
+  };
 
   const ts = {
     bufferWords: words,
-    basuOwenSample: (u) =>
-      batch(x.basu_owen_sample, words1('basuOwenSample', 'u', u), 1, 3, Uint32Array),
-    basuOwenSampleSlice: (u) =>
-      batch(x.basu_owen_sample, u32Array('basuOwenSampleSlice', 'u', u), 1, 3, Uint32Array),
-    basuOwenInvert: (b) =>
-      batch(x.basu_owen_invert, u32Array('basuOwenInvert', 'b', b, { exact: 3 }), 3, 1, Uint32Array)[0],
-    basuOwenInvertSlice: (b) =>
-      batch(x.basu_owen_invert, u32Array('basuOwenInvertSlice', 'b', b, { width: 3 }), 3, 1, Uint32Array),
+    memory,
+    basuOwenSample(u, out) {
+      const fn = 'basuOwenSample';
+      u32Arg(fn, 'u', u);
+      const o = maybeOut(fn, out, Uint32Array, 3);
+      u32()[base] = u;
+      return one(x.basu_owen_sample, 1, 3, Uint32Array, o);
+    },
+    basuOwenSampleSlice: (u) => {
+      const input = u32Array('basuOwenSampleSlice', 'u', u);
+      return run('basuOwenSampleSlice', x.basu_owen_sample, input, 1, new Uint32Array(3 * input.length), 3);
+    },
+    basuOwenSampleInto(u, out) {
+      const fn = 'basuOwenSampleInto';
+      const input = u32Array(fn, 'u', u);
+      return run(fn, x.basu_owen_sample, input, 1, outArg(fn, out, Uint32Array, 3 * input.length), 3);
+    },
+    basuOwenInvert(b) {
+      put(u32Array('basuOwenInvert', 'b', b, { exact: 3 }));
+      check(x.basu_owen_invert(0, 1, 3));
+      return U[base + 3];
+    },
+    basuOwenInvertSlice: (b) => {
+      const input = u32Array('basuOwenInvertSlice', 'b', b, { width: 3 });
+      return run('basuOwenInvertSlice', x.basu_owen_invert, input, 3, new Uint32Array(input.length / 3), 1);
+    },
+    basuOwenInvertInto(b, out) {
+      const fn = 'basuOwenInvertInto';
+      const input = u32Array(fn, 'b', b, { width: 3 });
+      return run(fn, x.basu_owen_invert, input, 3, outArg(fn, out, Uint32Array, input.length / 3), 1);
+    },
   };
   if (!x.basu_owen_sample_64) return ts; // the core module
 
-  // The vertices at word 0 of the buffer; batches start after them (word 9).
+  // The vertices at word 0 of the staging area; batches start after them (word 9).
   const vertices = (fn, v) => {
     f32().set(verticesArg(fn, v), base);
   };
-  // Points `start .. start + n` of a sequence, `width` words each, by
-  // `fill(start, m, out)` in chunks of the buffer. The whole range is checked first.
-  const sequence = (fill, n, width, start) => {
+  // Points `start .. start + out.length / width` of a sequence, `width` words each, by
+  // `fill(start, m, outOff)` into `out`: in place in the arena, else in chunks of the
+  // staging area. The whole range is checked first.
+  const sequence = (fill, out, width, start) => {
+    const n = out.length / width;
     if (start + n > 2 ** 32) throw new TrisampleError(E.INDEX_OVERFLOW);
-    const out = new Uint32Array(n * width);
+    const at = arenaAt(out);
+    if (at >= 0) {
+      if (n > 0) check(fill(start, n, at));
+      return out;
+    }
     const chunk = Math.floor(words / width);
     for (let k = 0; k < n; k += chunk) {
       const m = Math.min(chunk, n - k);
       check(fill(start + k, m, 0));
-      out.set(u32().subarray(base, base + m * width), k * width);
+      out.set(staged(u32(), 0, m * width), k * width);
     }
     return out;
   };
@@ -231,7 +352,46 @@ export async function instantiate(file, source) {
   const vanDerCorput = (fn, b) => (n, options) => {
     countArg(fn, 'n', n);
     const [start, kind, parameter] = sequenceOptions(fn, options);
-    return sequence((i, m, o) => x.van_der_corput(b, kind, parameter, i, m, o), n, 1, start);
+    if (start + n > 2 ** 32) throw new TrisampleError(E.INDEX_OVERFLOW);
+    return sequence((i, m, o) => x.van_der_corput(b, kind, parameter, i, m, o), new Uint32Array(n), 1, start);
+  };
+  const vanDerCorputInto = (fn, b) => (out, options) => {
+    generatorOut(fn, out, 1);
+    const [start, kind, parameter] = sequenceOptions(fn, options);
+    return sequence((i, m, o) => x.van_der_corput(b, kind, parameter, i, m, o), out, 1, start);
+  };
+  const sobol = (fn, out, options) => {
+    const [start, kind, parameter] = sequenceOptions(fn, options);
+    return sequence((i, m, o) => x.sobol02(kind, parameter, i, m, o), out, 2, start);
+  };
+  // pmj02 or pmj02bn: `n` points into the module's pmj02 region; returns its word index.
+  const pmj = (fn, n, options) => {
+    const { seed = 0, blueNoise = false } = optionsArg(fn, options, ['seed', 'blueNoise']);
+    // The crate's one seed type is u32 (0.2); a bigint below 2^32 is accepted too.
+    const s = u32Arg(fn, 'seed', typeof seed === 'bigint' && seed >= 0n && seed < 1n << 32n ? Number(seed) : seed);
+    if (typeof blueNoise !== 'boolean') throw invalid(fn, 'blueNoise must be a boolean', blueNoise);
+    // The crate decides which counts it supports (a count past u32 is past its limit).
+    check(x.pmj02(blueNoise ? 1 : 0, s, Math.min(n, 0xffffffff)));
+    return x.pmj02_points() / 4;
+  };
+  const pcgSeeds = (fn, options) => {
+    const { seed = 0n, stream = 54n } = optionsArg(fn, options, ['seed', 'stream']);
+    return [u64Arg(fn, 'seed', seed), u64Arg(fn, 'stream', stream)];
+  };
+  const pcg = (out, [s, t]) => {
+    const n = out.length, at = arenaAt(out);
+    // One generator in the module, restarted here: the chunks are one stream.
+    x.pcg32_seed(...hiLo(s), ...hiLo(t));
+    if (at >= 0) {
+      check(x.pcg32_next(n, at));
+      return out;
+    }
+    for (let k = 0; k < n; k += words) {
+      const m = Math.min(words, n - k);
+      check(x.pcg32_next(m, 0));
+      out.set(staged(u32(), 0, m), k);
+    }
+    return out;
   };
   // A float (area, solid angle) the module leaves at word 9.
   const scalar = (fn, fnName, v) => {
@@ -239,115 +399,147 @@ export async function instantiate(file, source) {
     check(fn(0, 9));
     return f32()[base + 9];
   };
-  const pair = (fn, u0, u1) => Uint32Array.of(u32Arg(fn, 'u0', u0), u32Arg(fn, 'u1', u1));
-  const fpair = (fn, u0, u1) => Float32Array.of(numberArg(fn, 'u0', u0), numberArg(fn, 'u1', u1));
   const hiLo = (s) => [Number(s >> 32n), Number(s & 0xffffffffn)];
+  // A scalar of two u32 (or f32) arguments: checked, staged, mapped into `out` or a
+  // fresh array.
+  const pairOf = (fn, exp, outWidth, Out, argOf, In, [n0, n1] = ['u0', 'u1']) => (u0, u1, out) => {
+    argOf(fn, n0, u0);
+    argOf(fn, n1, u1);
+    const o = maybeOut(fn, out, Out, outWidth);
+    const v = In === Float32Array ? f32() : u32();
+    v[base] = u0;
+    v[base + 1] = u1;
+    return one(exp, 2, outWidth, Out, o);
+  };
+  // A scalar inverse of a triple (or sextuple) `b` to `outWidth` words.
+  const inverseOf = (fn, exp, inWidth, outWidth, Out, arrayOf) => (b, out) => {
+    const input = arrayOf(fn, 'b', b, { exact: inWidth });
+    const o = maybeOut(fn, out, Out, outWidth);
+    put(input);
+    return one(exp, inWidth, outWidth, Out, o);
+  };
+  // A mapping's batch forms: `…Slice(u)` and `…Into(u, out)`.
+  const slices = (name, exp, inWidth, outWidth, Out, arrayOf) => ({
+    [`${name}Slice`]: (u) => {
+      const input = arrayOf(`${name}Slice`, 'u', u, { width: inWidth });
+      return run(`${name}Slice`, exp, input, inWidth, new Out((input.length / inWidth) * outWidth), outWidth);
+    },
+    [`${name}Into`]: (u, out) => {
+      const fn = `${name}Into`;
+      const input = arrayOf(fn, 'u', u, { width: inWidth });
+      return run(fn, exp, input, inWidth, outArg(fn, out, Out, (input.length / inWidth) * outWidth), outWidth);
+    },
+  });
+  // World-space and spherical batches: vertices staged, then the samples or points.
+  const world = (fn, v, input, inWidth, out, outWidth, exp) => {
+    vertices(fn, v);
+    return run(fn, exp, input, inWidth, out, outWidth, 9);
+  };
+  const triangleSampleOf = (into) => function (v, samples, a, b) {
+    const fn = into ? 'triangleSampleInto' : 'triangleSample';
+    const [out, m] = into ? [a, b] : [undefined, a];
+    const [id, width] = nameArg(fn, 'mapping', m, MAPPING, 'basu-owen');
+    const input = u32Array(fn, 'samples', samples, { width });
+    const length = (input.length / width) * 3;
+    const o = into ? outArg(fn, out, Float32Array, length) : new Float32Array(length);
+    return world(fn, v, input, width, o, 3, (i, n, q) => x.triangle_sample(0, id, i, n, q));
+  };
+  const triangleInvertOf = (into) => function (v, points, a, b) {
+    const fn = into ? 'triangleInvertInto' : 'triangleInvert';
+    const [out, m] = into ? [a, b] : [undefined, a];
+    const [id, width] = nameArg(fn, 'mapping', m, MAPPING, 'basu-owen');
+    const input = f32Array(fn, 'points', points, { width: 3 });
+    const length = (input.length / 3) * width;
+    const o = into ? outArg(fn, out, Uint32Array, length) : new Uint32Array(length);
+    return world(fn, v, input, 3, o, width, (i, n, q) => x.triangle_invert(0, id, i, n, q));
+  };
+  // Spherical: [name, input name, input array check, in width, out width, Out, mode,
+  // export].
+  const SPHERICAL = [
+    ['sphericalSample', 'samples', f32Array, 2, 3, Float32Array, 0, 'spherical_sample'],
+    ['sphericalSampleBasuOwen', 'samples', u32Array, 1, 3, Float32Array, 1, 'spherical_sample'],
+    ['sphericalInvert', 'directions', f32Array, 3, 2, Float32Array, 0, 'spherical_invert'],
+    ['sphericalInvertBasuOwen', 'directions', f32Array, 3, 1, Uint32Array, 1, 'spherical_invert'],
+  ];
+  const spherical = {};
+  for (const [name, arg, arrayOf, inWidth, outWidth, Out, mode, exp] of SPHERICAL) {
+    for (const into of [false, true]) {
+      const fn = into ? `${name}Into` : name;
+      spherical[fn] = (v, a, out) => {
+        const input = arrayOf(fn, arg, a, { width: inWidth });
+        const length = (input.length / inWidth) * outWidth;
+        const o = into ? outArg(fn, out, Out, length) : new Out(length);
+        return world(fn, v, input, inWidth, o, outWidth, (i, n, q) => x[exp](0, mode, i, n, q));
+      };
+    }
+  }
 
   Object.assign(ts, {
-    basuOwenSample64: (hi, lo) =>
-      batch(x.basu_owen_sample_64, Uint32Array.of(u32Arg('basuOwenSample64', 'hi', hi), u32Arg('basuOwenSample64', 'lo', lo)), 2, 6, Uint32Array),
-    basuOwenSample64Slice: (u) =>
-      batch(x.basu_owen_sample_64, u32Array('basuOwenSample64Slice', 'u', u, { width: 2 }), 2, 6, Uint32Array),
-    basuOwenInvert64: (b) =>
-      batch(x.basu_owen_invert_64, u32Array('basuOwenInvert64', 'b', b, { exact: 6 }), 6, 2, Uint32Array),
-    basuOwenSampleF32: (u) =>
-      batch(x.basu_owen_sample_f32, Float32Array.of(numberArg('basuOwenSampleF32', 'u', u)), 1, 3, Float32Array),
-    basuOwenSampleF32Slice: (u) =>
-      batch(x.basu_owen_sample_f32, f32Array('basuOwenSampleF32Slice', 'u', u), 1, 3, Float32Array),
-    basuOwenInvertF32: (b) =>
-      batch(x.basu_owen_invert_f32, f32Array('basuOwenInvertF32', 'b', b, { exact: 3 }), 3, 1, Float32Array)[0],
-    squareRootSample: (u0, u1) =>
-      batch(x.square_root_sample, pair('squareRootSample', u0, u1), 2, 3, Uint32Array),
-    squareRootSampleSlice: (u) =>
-      batch(x.square_root_sample, u32Array('squareRootSampleSlice', 'u', u, { width: 2 }), 2, 3, Uint32Array),
-    squareRootInvert: (b) =>
-      batch(x.square_root_invert, u32Array('squareRootInvert', 'b', b, { exact: 3 }), 3, 2, Uint32Array),
-    squareRootSampleF32: (u0, u1) =>
-      batch(x.square_root_sample_f32, fpair('squareRootSampleF32', u0, u1), 2, 3, Float32Array),
-    squareRootInvertF32: (b) =>
-      batch(x.square_root_invert_f32, f32Array('squareRootInvertF32', 'b', b, { exact: 3 }), 3, 2, Float32Array),
-    lowDistortionSample: (u0, u1) =>
-      batch(x.low_distortion_sample, pair('lowDistortionSample', u0, u1), 2, 3, Uint32Array),
-    lowDistortionSampleSlice: (u) =>
-      batch(x.low_distortion_sample, u32Array('lowDistortionSampleSlice', 'u', u, { width: 2 }), 2, 3, Uint32Array),
-    lowDistortionInvert: (b) =>
-      batch(x.low_distortion_invert, u32Array('lowDistortionInvert', 'b', b, { exact: 3 }), 3, 2, Uint32Array),
-    lowDistortionSampleF32: (u0, u1) =>
-      batch(x.low_distortion_sample_f32, fpair('lowDistortionSampleF32', u0, u1), 2, 3, Float32Array),
-    lowDistortionInvertF32: (b) =>
-      batch(x.low_distortion_invert_f32, f32Array('lowDistortionInvertF32', 'b', b, { exact: 3 }), 3, 2, Float32Array),
+    basuOwenSample64: pairOf('basuOwenSample64', x.basu_owen_sample_64, 6, Uint32Array, u32Arg, Uint32Array, ['hi', 'lo']),
+    ...slices('basuOwenSample64', x.basu_owen_sample_64, 2, 6, Uint32Array, u32Array),
+    basuOwenInvert64: inverseOf('basuOwenInvert64', x.basu_owen_invert_64, 6, 2, Uint32Array, u32Array),
+    basuOwenSampleF32(u, out) {
+      const fn = 'basuOwenSampleF32';
+      numberArg(fn, 'u', u);
+      const o = maybeOut(fn, out, Float32Array, 3);
+      f32()[base] = u;
+      return one(x.basu_owen_sample_f32, 1, 3, Float32Array, o);
+    },
+    ...slices('basuOwenSampleF32', x.basu_owen_sample_f32, 1, 3, Float32Array, f32Array),
+    basuOwenInvertF32(b) {
+      put(f32Array('basuOwenInvertF32', 'b', b, { exact: 3 }));
+      check(x.basu_owen_invert_f32(0, 1, 3));
+      return F[base + 3];
+    },
+    squareRootSample: pairOf('squareRootSample', x.square_root_sample, 3, Uint32Array, u32Arg, Uint32Array),
+    ...slices('squareRootSample', x.square_root_sample, 2, 3, Uint32Array, u32Array),
+    squareRootInvert: inverseOf('squareRootInvert', x.square_root_invert, 3, 2, Uint32Array, u32Array),
+    squareRootSampleF32: pairOf('squareRootSampleF32', x.square_root_sample_f32, 3, Float32Array, numberArg, Float32Array),
+    squareRootInvertF32: inverseOf('squareRootInvertF32', x.square_root_invert_f32, 3, 2, Float32Array, f32Array),
+    lowDistortionSample: pairOf('lowDistortionSample', x.low_distortion_sample, 3, Uint32Array, u32Arg, Uint32Array),
+    ...slices('lowDistortionSample', x.low_distortion_sample, 2, 3, Uint32Array, u32Array),
+    lowDistortionInvert: inverseOf('lowDistortionInvert', x.low_distortion_invert, 3, 2, Uint32Array, u32Array),
+    lowDistortionSampleF32: pairOf('lowDistortionSampleF32', x.low_distortion_sample_f32, 3, Float32Array, numberArg, Float32Array),
+    lowDistortionInvertF32: inverseOf('lowDistortionInvertF32', x.low_distortion_invert_f32, 3, 2, Float32Array, f32Array),
 
     triangleArea: (v) => scalar(x.triangle_area, 'triangleArea', v),
-    triangleSample(v, samples, m) {
-      const fn = 'triangleSample';
-      const [id, width] = nameArg(fn, 'mapping', m, MAPPING, 'basu-owen');
-      const input = u32Array(fn, 'samples', samples, { width });
-      vertices(fn, v);
-      return batch((i, n, o) => x.triangle_sample(0, id, i, n, o), input, width, 3, Float32Array, 9);
-    },
-    triangleInvert(v, points, m) {
-      const fn = 'triangleInvert';
-      const [id, width] = nameArg(fn, 'mapping', m, MAPPING, 'basu-owen');
-      const input = f32Array(fn, 'points', points, { width: 3 });
-      vertices(fn, v);
-      return batch((i, n, o) => x.triangle_invert(0, id, i, n, o), input, 3, width, Uint32Array, 9);
-    },
+    triangleSample: triangleSampleOf(false),
+    triangleSampleInto: triangleSampleOf(true),
+    triangleInvert: triangleInvertOf(false),
+    triangleInvertInto: triangleInvertOf(true),
     sphericalSolidAngle: (v) => scalar(x.spherical_solid_angle, 'sphericalSolidAngle', v),
-    sphericalSample(v, samples) {
-      const input = f32Array('sphericalSample', 'samples', samples, { width: 2 });
-      vertices('sphericalSample', v);
-      return batch((i, n, o) => x.spherical_sample(0, 0, i, n, o), input, 2, 3, Float32Array, 9);
-    },
-    sphericalSampleBasuOwen(v, samples) {
-      const input = u32Array('sphericalSampleBasuOwen', 'samples', samples);
-      vertices('sphericalSampleBasuOwen', v);
-      return batch((i, n, o) => x.spherical_sample(0, 1, i, n, o), input, 1, 3, Float32Array, 9);
-    },
-    sphericalInvert(v, directions) {
-      const input = f32Array('sphericalInvert', 'directions', directions, { width: 3 });
-      vertices('sphericalInvert', v);
-      return batch((i, n, o) => x.spherical_invert(0, 0, i, n, o), input, 3, 2, Float32Array, 9);
-    },
-    sphericalInvertBasuOwen(v, directions) {
-      const input = f32Array('sphericalInvertBasuOwen', 'directions', directions, { width: 3 });
-      vertices('sphericalInvertBasuOwen', v);
-      return batch((i, n, o) => x.spherical_invert(0, 1, i, n, o), input, 3, 1, Uint32Array, 9);
-    },
+    ...spherical,
 
     vanDerCorput2: vanDerCorput('vanDerCorput2', 2),
     vanDerCorput4: vanDerCorput('vanDerCorput4', 4),
+    vanDerCorput2Into: vanDerCorputInto('vanDerCorput2Into', 2),
+    vanDerCorput4Into: vanDerCorputInto('vanDerCorput4Into', 4),
     sobol02(n, options) {
       countArg('sobol02', 'n', n);
-      const [start, kind, parameter] = sequenceOptions('sobol02', options);
-      return sequence((i, m, o) => x.sobol02(kind, parameter, i, m, o), n, 2, start);
+      const [start] = sequenceOptions('sobol02', options);
+      if (start + n > 2 ** 32) throw new TrisampleError(E.INDEX_OVERFLOW);
+      return sobol('sobol02', new Uint32Array(2 * n), options);
     },
+    sobol02Into: (out, options) => sobol('sobol02Into', generatorOut('sobol02Into', out, 2), options),
     pmj02(n, options) {
-      const fn = 'pmj02';
-      countArg(fn, 'n', n);
-      const { seed = 0, blueNoise = false } = optionsArg(fn, options, ['seed', 'blueNoise']);
-      // The crate's one seed type is u32 (0.2); a bigint below 2^32 is accepted too.
-      const s = u32Arg(fn, 'seed', typeof seed === 'bigint' && seed >= 0n && seed < 1n << 32n ? Number(seed) : seed);
-      if (typeof blueNoise !== 'boolean') throw invalid(fn, 'blueNoise must be a boolean', blueNoise);
-      // The crate decides which counts it supports (a count past u32 is past its limit).
-      check(x.pmj02(blueNoise ? 1 : 0, s, Math.min(n, 0xffffffff)));
-      const at = x.pmj02_points() / 4;
+      countArg('pmj02', 'n', n);
+      const at = pmj('pmj02', n, options);
       return u32().slice(at, at + 2 * n);
     },
-    pcg32(n, options) {
-      const fn = 'pcg32';
-      countArg(fn, 'n', n);
-      const { seed = 0n, stream = 54n } = optionsArg(fn, options, ['seed', 'stream']);
-      const [s, t] = [u64Arg(fn, 'seed', seed), u64Arg(fn, 'stream', stream)];
-      const out = new Uint32Array(n);
-      // One generator in the module, restarted here: the chunks are one stream.
-      x.pcg32_seed(...hiLo(s), ...hiLo(t));
-      for (let k = 0; k < n; k += words) {
-        const m = Math.min(words, n - k);
-        check(x.pcg32_next(m, 0));
-        out.set(u32().subarray(base, base + m), k);
-      }
+    pmj02Into(out, options) {
+      const fn = 'pmj02Into';
+      generatorOut(fn, out, 2);
+      const n = out.length / 2;
+      const at = pmj(fn, n, options);
+      out.set(staged(u32(), at - base, 2 * n));
       return out;
     },
+    pcg32(n, options) {
+      countArg('pcg32', 'n', n);
+      const seeds = pcgSeeds('pcg32', options);
+      return pcg(new Uint32Array(n), seeds);
+    },
+    pcg32Into: (out, options) => pcg(generatorOut('pcg32Into', out, 1), pcgSeeds('pcg32Into', options)),
     blueNoiseOffset: (px, py, dim) =>
       x.blue_noise(u32Arg('blueNoiseOffset', 'x', px), u32Arg('blueNoiseOffset', 'y', py), u32Arg('blueNoiseOffset', 'dim', dim)) >>> 0,
   });

@@ -1,28 +1,43 @@
 //! The wasm module behind the npm package `trisample` (`platforms/npm/package/`).
 //!
 //! No allocator: the module reserves one buffer of [`WORDS`] 32-bit words in its linear
-//! memory ([`buffer`] gives its byte address). Every export takes *word offsets into
-//! that buffer* and counts, never raw pointers, and checks them: a range past the end
-//! is the error [`E_LENGTH`], not a write outside the buffer. `f32` values are stored as
-//! their bits. `index.js` places inputs, calls, and reads the outputs back.
+//! memory ([`buffer`] gives its byte address): the first [`STAGING`] words are where
+//! `index.js` stages copied inputs and outputs, the [`ARENA`] words after them are the
+//! caller's (`ts.memory` hands out views of them, and the package never writes there
+//! unless asked to). Every export takes *word offsets into that buffer* and counts,
+//! never raw pointers, and checks them: a range past the end is the error
+//! [`E_LENGTH`], not a write outside the buffer; an input range that overlaps an
+//! output range is [`E_OVERLAP`]. `f32` values are stored as their bits.
 //!
 //! Return values: `0` on success, or a negative error code, the C library's
 //! (`platforms/c/include/trisample.h`, `TRISAMPLE_ERROR_*`) for the same cause:
-//! [`E_LENGTH`] (an offset or count past the buffer), [`E_NOT_A_POINT`] (a barycentric
+//! [`E_LENGTH`] (an offset or count past the buffer), [`E_OVERLAP`] (overlapping input
+//! and output), [`E_NOT_A_POINT`] (a barycentric
 //! triple whose raw words do not sum to `2^32`), [`E_NON_FINITE`] (a vertex coordinate
 //! NaN or ±∞), [`E_ZERO_LENGTH`] (a zero spherical vertex), [`E_INDEX_OVERFLOW`] (indices
 //! past `2^32 - 1`), [`E_UNSUPPORTED_COUNT`], [`E_SCRATCH_TOO_SMALL`] and
 //! [`E_NO_VALID_STRATUM`] (pmj02), [`E_INVALID_ARGUMENT`] (an unknown mapping,
 //! randomization or base).
+//!
+//! Built with `simd128` (the full module, `platforms/npm/build.sh`), [`basu_owen_sample`]
+//! runs four samples per vector ([`simd`]); without it (the core module, kept under
+//! 1 KiB) it is the scalar loop.
 #![no_std]
 #![deny(missing_docs)]
 
 use trisample::{Barycentric, basu_owen};
 
-/// Words in the reserved buffer (256 KiB).
-pub const WORDS: usize = 1 << 16;
+/// Words of the staging area at the start of the buffer (256 KiB), the package's.
+pub const STAGING: usize = 1 << 16;
+/// Words of the caller's arena after it (1 MiB): `3 · 65,536` output words and their
+/// `65,536` samples fit.
+pub const ARENA: usize = 1 << 18;
+/// Words in the reserved buffer: the staging area, then the arena.
+pub const WORDS: usize = STAGING + ARENA;
 /// An offset or count runs past the end of the buffer (`TRISAMPLE_ERROR_LENGTH`).
 pub const E_LENGTH: i32 = -3;
+/// An input and an output range overlap (`TRISAMPLE_ERROR_OVERLAP`).
+pub const E_OVERLAP: i32 = -4;
 /// A barycentric triple's raw words do not add up to exactly `2^32`
 /// (`TRISAMPLE_ERROR_NOT_A_POINT`).
 pub const E_NOT_A_POINT: i32 = -5;
@@ -61,10 +76,16 @@ pub extern "C" fn buffer() -> u32 {
     (&raw const BUFFER) as u32
 }
 
-/// The buffer's length in words.
+/// The staging area's length in words (the arena starts at this word offset).
 #[unsafe(no_mangle)]
 pub extern "C" fn buffer_words() -> u32 {
-    WORDS as u32
+    STAGING as u32
+}
+
+/// The arena's length in words.
+#[unsafe(no_mangle)]
+pub extern "C" fn arena_words() -> u32 {
+    ARENA as u32
 }
 
 /// `out[k·O..] = f(inp[k·I..])` for `k < n`, all ranges checked first.
@@ -79,6 +100,9 @@ fn map<const I: usize, const O: usize>(
     let end = |start: u32, width: usize| u64::from(start) + u64::from(n) * width as u64;
     if end(inp, I) > WORDS as u64 || end(out, O) > WORDS as u64 {
         return E_LENGTH;
+    }
+    if overlap(inp, n * I as u32, out, n * O as u32) {
+        return E_OVERLAP;
     }
     let (inp, n, out) = (inp as usize, n as usize, out as usize);
     let base = (&raw mut BUFFER).cast::<u32>();
@@ -110,14 +134,29 @@ fn fits(start: u32, n: u32, width: u64) -> bool {
     u64::from(start) + u64::from(n) * width <= WORDS as u64
 }
 
-/// `basu_owen::sample`: `n` samples at `inp` to `3n` raw words at `out`. Written out
-/// rather than through [`map`], which costs the core module 200 bytes.
+/// Whether words `a .. a + la` and `b .. b + lb` share a word (both ranges checked to
+/// end inside the buffer first, so nothing overflows).
+fn overlap(a: u32, la: u32, b: u32, lb: u32) -> bool {
+    la != 0 && lb != 0 && a < b + lb && b < a + la
+}
+
+/// `basu_owen::sample`: `n` samples at `inp` to `3n` raw words at `out` (the ranges
+/// must not overlap). With `simd128`, four samples per vector ([`simd::sample`]).
 #[unsafe(no_mangle)]
 pub extern "C" fn basu_owen_sample(inp: u32, n: u32, out: u32) -> i32 {
     if !fits(inp, n, 1) || !fits(out, n, 3) {
         return E_LENGTH;
     }
+    if overlap(inp, n, out, 3 * n) {
+        return E_OVERLAP;
+    }
     let base = (&raw mut BUFFER).cast::<u32>();
+    // SAFETY: both ranges are inside the buffer and disjoint (checked above).
+    #[cfg(target_feature = "simd128")]
+    unsafe {
+        simd::sample(base.add(inp as usize), n as usize, base.add(out as usize));
+    }
+    #[cfg(not(target_feature = "simd128"))]
     for k in 0..n as usize {
         // SAFETY: both ranges are inside the buffer (checked above).
         unsafe {
@@ -139,6 +178,9 @@ pub extern "C" fn basu_owen_invert(inp: u32, n: u32, out: u32) -> i32 {
     if !fits(inp, n, 3) || !fits(out, n, 1) {
         return E_LENGTH;
     }
+    if overlap(inp, 3 * n, out, n) {
+        return E_OVERLAP;
+    }
     let base = (&raw mut BUFFER).cast::<u32>();
     for k in 0..n as usize {
         // SAFETY: both ranges are inside the buffer (checked above).
@@ -155,6 +197,9 @@ pub extern "C" fn basu_owen_invert(inp: u32, n: u32, out: u32) -> i32 {
 
 #[cfg(feature = "full")]
 mod full;
+
+#[cfg(target_feature = "simd128")]
+mod simd;
 
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
