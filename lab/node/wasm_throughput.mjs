@@ -1,14 +1,18 @@
 // Throughput of the npm package's wasm module in node against JS a JS developer would
-// write instead (issue 14, goal 4). Ratios only: run everything in one process.
+// write instead (issue 14, goal 4; issue 24's goals at the end). Ratios only: run
+// everything in one process.
 //
 //   bash lab/node/wasm-throughput.sh      (builds the module, then runs this)
 //   node lab/node/wasm_throughput.mjs path/to/trisample.wasm
 //
 // Cases (all over the same N samples, best of REPEATS runs, ns per sample):
 // - wasm raw:     the module's export basu_owen_sample(in, n, out) on samples already in
-//                 its buffer (the module's own speed, no copies);
-// - wasm slice:   the package's ts.basuOwenSampleSlice(u32s) (copy in, call, copy out);
-// - wasm scalar:  ts.basuOwenSample(u) once per sample (per-call overhead);
+//                 its arena (the module's own speed, no copies, no checks);
+// - wasm memory:  ts.basuOwenSampleInto on views of ts.memory (in place, no copies);
+// - wasm into:    ts.basuOwenSampleInto(u32s, out) with JS arrays (copy in and out);
+// - wasm slice:   the package's ts.basuOwenSampleSlice(u32s) (a fresh output array);
+// - wasm scalar:  ts.basuOwenSample(u) once per sample (a fresh Uint32Array(3) each),
+//                 and ts.basuOwenSample(u, out) (into one array);
 // - wasm f32 slice: ts.basuOwenSampleF32Slice(f32s);
 // - JS sqrt:      the traditional map with Math.sqrt from u32 pairs into a Float32Array
 //                 (BASELINE, what a JS developer writes);
@@ -106,32 +110,59 @@ function jsSeed(us, out) {
   }
 }
 
-// wasm raw: a second instance, to call its exports directly on its own buffer.
+// wasm raw: a second instance, to call its exports directly on its own arena.
 const { instance } = await WebAssembly.instantiate(await readFile(wasmPath), {});
 const xe = instance.exports;
-const base = xe.buffer() / 4;
-const chunk = Math.floor(xe.buffer_words() / 4);
-const mem = new Uint32Array(xe.memory.buffer);
-mem.set(u32s.subarray(0, chunk), base);
+const arena = xe.buffer_words(); // the arena's word offset
+new Uint32Array(xe.memory.buffer, xe.buffer() + 4 * arena, N).set(u32s);
+// wasm memory: the same through the package, on views of ts.memory.
+const io = ts.memory.u32.subarray(0, N);
+const ioOut = ts.memory.u32.subarray(N, 4 * N);
+io.set(u32s);
 
 const out = new Float32Array(3 * N);
+const outU = new Uint32Array(3 * N);
+const one = new Uint32Array(3);
 const rows = [];
 const time = (name, what, run) => rows.push([name, what, best(run)]);
-time('wasm_raw', 'module export basu_owen_sample on its buffer (no copies)', () => {
-  for (let k = 0; k < N; k += chunk) xe.basu_owen_sample(0, Math.min(chunk, N - k), chunk);
+time('wasm_raw', 'module export basu_owen_sample on its arena (no copies, no checks)', () => {
+  if (xe.basu_owen_sample(arena, N, arena + N)) throw new Error('raw');
 });
 time('wasm_raw_one', 'module export basu_owen_sample(in, 1, out), one call per sample', () => {
-  for (let i = 0; i < N; i++) xe.basu_owen_sample(i % chunk, 1, chunk);
+  for (let i = 0; i < N; i++) xe.basu_owen_sample(arena + i, 1, arena + N + 3 * i);
 });
-time('wasm_slice', 'package basuOwenSampleSlice (copy in, call, copy out)', () => ts.basuOwenSampleSlice(u32s));
+time('wasm_memory', 'package basuOwenSampleInto on ts.memory views (in place)', () => ts.basuOwenSampleInto(io, ioOut));
+time('wasm_into', 'package basuOwenSampleInto(u32s, out) (copy in, call, copy out)', () => ts.basuOwenSampleInto(u32s, outU));
+time('wasm_slice', 'package basuOwenSampleSlice (a fresh output array)', () => ts.basuOwenSampleSlice(u32s));
 time('wasm_f32_slice', 'package basuOwenSampleF32Slice', () => ts.basuOwenSampleF32Slice(f32s));
-time('wasm_scalar', 'package basuOwenSample(u), one call per sample', () => {
+time('wasm_scalar', 'package basuOwenSample(u), one call per sample (fresh Uint32Array(3))', () => {
   for (let i = 0; i < N; i++) ts.basuOwenSample(u32s[i]);
+});
+time('wasm_scalar_into', 'package basuOwenSample(u, out), one call per sample', () => {
+  for (let i = 0; i < N; i++) ts.basuOwenSample(u32s[i], one);
 });
 time('js_sqrt', 'BASELINE: JS traditional map, Math.sqrt, u32 pairs -> Float32Array', () => jsSqrt(pairs, out));
 time('js_seed_loop', "PORT: the seed's loop in JS (switch per digit)", () => jsSeed(f32s, out));
+// The forms agree with each other (and the scalar form) before anything is reported.
+{
+  const slice = ts.basuOwenSampleSlice(u32s);
+  if (slice.some((w, k) => w !== outU[k] || w !== ioOut[k])) throw new Error('the batch forms differ');
+  for (const i of [0, 1, N - 1]) if ([...ts.basuOwenSample(u32s[i])].some((w, k) => w !== slice[3 * i + k])) throw new Error('scalar');
+}
 const ref = rows.find((r) => r[0] === 'wasm_slice')[2];
 console.log(`node ${process.version}, N = ${N}, best of ${REPEATS}`);
 console.log('| case | what | ns per sample | / wasm_slice |');
 console.log('|---|---|---:|---:|');
 for (const [name, what, ns] of rows) console.log(`| \`${name}\` | ${what} | ${ns.toFixed(2)} | ${(ns / ref).toFixed(2)} |`);
+
+// Issue 24's goals, as ratios of this run.
+const ns = Object.fromEntries(rows.map(([name, , v]) => [name, v]));
+const [bestName, bestNs] = ['wasm_memory', 'wasm_into'].map((k) => [k, ns[k]]).sort((a, b) => a[1] - b[1])[0];
+const batch = bestNs / ns.js_sqrt;
+const [scalarName, scalarNs] = ['wasm_scalar', 'wasm_scalar_into'].map((k) => [k, ns[k]]).sort((a, b) => a[1] - b[1])[0];
+const verdict = (ok) => (ok ? 'met' : 'NOT MET');
+console.log('');
+console.log('| goal (issue 24) | measured | verdict |');
+console.log('|---|---:|---|');
+console.log(`| best batch form / \`js_sqrt\` <= 1.00 | ${batch.toFixed(2)} (\`${bestName}\`; \`wasm_into\` ${(ns.wasm_into / ns.js_sqrt).toFixed(2)}, \`wasm_slice\` ${(ns.wasm_slice / ns.js_sqrt).toFixed(2)}) | ${verdict(batch <= 1)} |`);
+console.log(`| scalar call <= 100 ns | ${scalarNs.toFixed(1)} ns (\`${scalarName}\`; \`wasm_scalar\` ${ns.wasm_scalar.toFixed(1)} ns = ${(ns.wasm_scalar / ns.js_sqrt).toFixed(1)}x \`js_sqrt\`, \`wasm_scalar_into\` ${ns.wasm_scalar_into.toFixed(1)} ns = ${(ns.wasm_scalar_into / ns.js_sqrt).toFixed(1)}x) | ${verdict(scalarNs <= 100)} |`);
