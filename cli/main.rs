@@ -94,7 +94,7 @@ fn failure(f: io::Failure) -> ExitCode {
         io::Failure::Output(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         io::Failure::Output(e) => {
             io::eprint_line(&format!(
-                "tritrisample: error writing to standard output: {}",
+                "trisample: error writing to standard output: {}",
                 io::describe(&e)
             ));
             ExitCode::from(1)

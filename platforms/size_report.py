@@ -143,7 +143,7 @@ def main():
     print("|---|---|---|---:|---:|---:|---|---|")
     for target, opt, name, r in rows:
         fn = name.replace("basu_owen_", "basu_owen::").replace(
-            "uniform_", "uniform::").replace("low_distortion_", "low_distortion::")
+            "square_root_", "square_root::").replace("low_distortion_", "low_distortion::")
         branch = "yes" if r["branch_free"] else f"no ({r['conditional_branches']} cond. branches)"
         if r["predicated"]:
             branch += f", {r['predicated']} predicated"

@@ -164,7 +164,7 @@ fn a_full_stdout_is_one_line_naming_the_output_and_status_1() {
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
         assert_eq!(
-            stderr, "tritrisample: error writing to standard output: No space left on device\n",
+            stderr, "trisample: error writing to standard output: No space left on device\n",
             "{args:?}"
         );
     }

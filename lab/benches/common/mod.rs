@@ -215,7 +215,7 @@ cases! {
         |i, o| scalar(&i.u32s, &mut o.f32x3, |u| i.octant.sample_basu_owen(u));
     spherical_basu_owen_slice, "spherical: sample_basu_owen_slice", N,
         |i, o| i.octant.sample_basu_owen_slice(&i.u32s, &mut o.f32x3).unwrap();
-    sobol02_owen_fill, "Sobol02::owen(seed).fill: 2-D Owen-scrambled Sobol', u32", N,
+    sobol02_owen_fill, "Sobol02::owen(seed).points_from: 2-D Owen-scrambled Sobol', u32", N,
         |_i, o| Sobol02::owen(black_box(SEED)).points_from(0, &mut o.u32_pairs[..N]).unwrap();
     sobol_burley_2d, "PEER sobol_burley::sample, dims 0 and 1, f32", N,
         |_i, o| {
@@ -233,13 +233,13 @@ cases! {
                 *p = [x, y];
             }
         };
-    pmj02bn_4096, "pmj::fill(Pmj02Bn), 4,096 points", N,
+    pmj02bn_4096, "pmj::points_into(Pmj02Bn), 4,096 points", N,
         |_i, o| pmj_fill(Variant::Pmj02Bn, N, o);
-    pmj02_4096, "pmj::fill(Pmj02), 4,096 points", N,
+    pmj02_4096, "pmj::points_into(Pmj02), 4,096 points", N,
         |_i, o| pmj_fill(Variant::Pmj02, N, o);
-    pmj02bn_65536, "pmj::fill(Pmj02Bn), 65,536 points", BIG,
+    pmj02bn_65536, "pmj::points_into(Pmj02Bn), 65,536 points", BIG,
         |_i, o| pmj_fill(Variant::Pmj02Bn, BIG, o);
-    pmj02_65536, "pmj::fill(Pmj02), 65,536 points", BIG,
+    pmj02_65536, "pmj::points_into(Pmj02), 65,536 points", BIG,
         |_i, o| pmj_fill(Variant::Pmj02, BIG, o);
     openqmc_pmj02_65536, "PEER openqmc stochastic pmj02 (no bn), 65,536 points", BIG,
         |_i, o| openqmc::stochastic::stochastic_pmj_init(BIG, &mut o.qmc_table);

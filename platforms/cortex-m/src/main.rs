@@ -50,8 +50,8 @@ mod probes {
         probe_basu_owen_sample_64: basu_owen::sample_64, u64 = 1 => Barycentric64;
         probe_basu_owen_invert_64: basu_owen::invert_64, Barycentric64 = basu_owen::sample_64(1) => u64;
         probe_basu_owen_sample_f32: basu_owen::sample_f32, f32 = 0.5 => [f32; 3];
-        probe_uniform_sample: square_root::sample, [u32; 2] = [1, 2] => Barycentric;
-        probe_uniform_invert: square_root::invert, Barycentric = basu_owen::sample(1) => [u32; 2];
+        probe_square_root_sample: square_root::sample, [u32; 2] = [1, 2] => Barycentric;
+        probe_square_root_invert: square_root::invert, Barycentric = basu_owen::sample(1) => [u32; 2];
         probe_low_distortion_sample: low_distortion::sample, [u32; 2] = [1, 2] => Barycentric;
         probe_low_distortion_invert: low_distortion::invert, Barycentric = basu_owen::sample(1) => [u32; 2];
     }
