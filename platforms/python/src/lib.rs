@@ -63,7 +63,10 @@ where
     O: Send,
     F: Fn(&[I], &mut [O]) -> Option<usize> + Sync,
 {
-    if inp.len() % iw != 0 || out.len() % ow != 0 || inp.len() / iw != out.len() / ow {
+    if !inp.len().is_multiple_of(iw)
+        || !out.len().is_multiple_of(ow)
+        || inp.len() / iw != out.len() / ow
+    {
         return Err(value_error(format!(
             "internal: {} input words ({iw} an item) for {} output words ({ow} an item)",
             inp.len(),
@@ -255,7 +258,11 @@ fn randomization(kind: &str, parameter: u32) -> PyResult<Randomization> {
         "xor" => Randomization::Xor(parameter),
         "owen2" => Randomization::Owen2(parameter),
         "owen4" => Randomization::Owen4(parameter),
-        _ => return Err(value_error(format!("internal: unknown randomization {kind}"))),
+        _ => {
+            return Err(value_error(format!(
+                "internal: unknown randomization {kind}"
+            )));
+        }
     })
 }
 
@@ -267,7 +274,7 @@ where
     S::Point: Into<Words>,
 {
     let n = out.len() / w;
-    if out.len() % w != 0 || u64::from(start) + n as u64 > 1 << 32 {
+    if !out.len().is_multiple_of(w) || u64::from(start) + n as u64 > 1 << 32 {
         return Err(value_error(format!(
             "count: points {start} .. {start} + {n} run past the 2^32 of a sequence"
         )));
@@ -318,7 +325,13 @@ fn van_der_corput4(
     mut out: PyReadwriteArray1<'_, u32>,
 ) -> PyResult<()> {
     let r = randomization(kind, parameter)?;
-    sequence(py, VanDerCorput4::randomized(r), start, slice_mut(&mut out, "out")?, 1)
+    sequence(
+        py,
+        VanDerCorput4::randomized(r),
+        start,
+        slice_mut(&mut out, "out")?,
+        1,
+    )
 }
 
 /// Sobol′ (0, 2) points `start .. start + len(out) / 2`, randomized.
@@ -331,7 +344,13 @@ fn sobol02(
     mut out: PyReadwriteArray1<'_, u32>,
 ) -> PyResult<()> {
     let r = randomization(kind, parameter)?;
-    sequence(py, Sobol02::randomized(r), start, slice_mut(&mut out, "out")?, 2)
+    sequence(
+        py,
+        Sobol02::randomized(r),
+        start,
+        slice_mut(&mut out, "out")?,
+        2,
+    )
 }
 
 /// The pmj02 (or pmj02bn) set of `len(out) / 2` points for `seed`.
@@ -454,20 +473,26 @@ impl NativeMesh {
     ) -> PyResult<Self> {
         let v = slice(&vertices, "vertices")?;
         let f = slice(&faces, "faces")?;
-        if v.len() % 3 != 0 || f.len() % 3 != 0 {
-            return Err(value_error("internal: vertices and faces must be 3 words an item"));
+        if !v.len().is_multiple_of(3) || !f.len().is_multiple_of(3) {
+            return Err(value_error(
+                "internal: vertices and faces must be 3 words an item",
+            ));
         }
         let positions: Vec<[f32; 3]> = v.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
         let indices: Vec<[u32; 3]> = f.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect();
-        let (areas, total_area) = py.detach(|| {
-            let mut table = vec![0u64; mesh::table_len(indices.len())];
-            let m = trisample::Mesh::new(&positions, &indices, &mut table)?;
-            let areas: Vec<f64> = (0..indices.len())
-                .map(|i| m.triangle(i).map_or(0.0, |t| <[f32; 3] as Vertex>::area(&t)))
-                .collect();
-            Ok::<_, MeshError>((areas, m.total_area()))
-        })
-        .map_err(mesh_error)?;
+        let (areas, total_area) = py
+            .detach(|| {
+                let mut table = vec![0u64; mesh::table_len(indices.len())];
+                let m = trisample::Mesh::new(&positions, &indices, &mut table)?;
+                let areas: Vec<f64> = (0..indices.len())
+                    .map(|i| {
+                        m.triangle(i)
+                            .map_or(0.0, |t| <[f32; 3] as Vertex>::area(&t))
+                    })
+                    .collect();
+                Ok::<_, MeshError>((areas, m.total_area()))
+            })
+            .map_err(mesh_error)?;
         Ok(NativeMesh {
             positions,
             indices,
@@ -537,9 +562,16 @@ impl NativeMesh {
             return Err(value_error("internal: output arrays of the wrong length"));
         }
         let mut table = vec![0u64; mesh::table_len(self.indices.len())];
-        let m = trisample::Mesh::new(&self.positions, &self.indices, &mut table)
-            .map_err(mesh_error)?;
-        let mut counts = vec![0u64; if method == Method::Exact { m.triangle_count() } else { 0 }];
+        let m =
+            trisample::Mesh::new(&self.positions, &self.indices, &mut table).map_err(mesh_error)?;
+        let mut counts = vec![
+            0u64;
+            if method == Method::Exact {
+                m.triangle_count()
+            } else {
+                0
+            }
+        ];
         // `count` points a set, at most 2^32: in usize on 64-bit targets; a 32-bit
         // target could not have allocated the outputs of more.
         let per_set = usize::try_from(count).map_err(|_| value_error("count: too large"))?;
@@ -559,8 +591,8 @@ impl NativeMesh {
                 let mut it = counts.iter().enumerate().flat_map(move |(i, &c)| {
                     (0..c).map(move |k| {
                         #[allow(clippy::cast_possible_truncation)] // below 2^64
-                        let s = (((u128::from(k) << 64) | u128::from(shift)) / u128::from(c))
-                            as u64;
+                        let s =
+                            (((u128::from(k) << 64) | u128::from(shift)) / u128::from(c)) as u64;
                         m.sample_triangle(i, s)
                     })
                 });
