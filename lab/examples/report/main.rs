@@ -18,10 +18,12 @@ mod discrepancy;
 mod figures;
 mod geometry;
 mod geometry_map;
+mod images;
 mod methods;
 mod progress;
 mod render;
 mod seed_conditions;
+mod seed_output;
 mod spherical;
 mod summary;
 mod svg;
@@ -137,15 +139,15 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         image_spp: 16,
     };
     let seed = seed_conditions::run(&seed_cfg, out)?;
-    std::fs::write(out.join("seed_conditions.csv"), seed_conditions::csv(&seed))?;
+    std::fs::write(out.join("seed_conditions.csv"), seed_output::csv(&seed))?;
     std::fs::write(out.join("geometry_map.svg"), geometry_map::svg(&map))?;
     let seed_md = format!(
         "{}\n### Where Basu–Owen wins: the geometry map\n\n{}",
-        seed_conditions::markdown(&seed),
+        seed_output::markdown(&seed),
         geometry_map::markdown(&map)
     );
     std::fs::write(out.join("seed_conditions.md"), &seed_md)?;
-    let seed_html = seed_conditions::html(&seed, seed_cfg.image_spp, &seed_md);
+    let seed_html = seed_output::html(&seed, seed_cfg.image_spp, &seed_md);
     let figures = figures::run(out)?;
     let render = render::run(&render_cfg, out)?;
     let (conv, integrands) = convergence::run(&conv_ns, conv_reps, args.threads, out)?;

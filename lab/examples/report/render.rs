@@ -8,6 +8,7 @@
 //! clipped by its own tangent plane (the box is convex, nothing else occludes it).
 
 use crate::geometry::{Aabb, Tri, V3, clip_by_plane, convex_hull, cosine_integral};
+use crate::images::write_png;
 use crate::methods::{self, Method, Rand, Scratch};
 use crate::progress;
 use std::path::Path;
@@ -491,38 +492,4 @@ pub fn percentile(v: &[f64], q: f64) -> f64 {
     }
     s.sort_by(f64::total_cmp);
     s[((s.len() - 1) as f64 * q) as usize]
-}
-
-/// Linear radiance to an 8-bit grey PNG (exposure, clamp, sRGB-like 1/2.2 gamma).
-pub fn write_png(
-    path: &Path,
-    w: usize,
-    h: usize,
-    values: &[f64],
-    exposure: f64,
-) -> std::io::Result<()> {
-    let data: Vec<u8> = values
-        .iter()
-        .map(|&v| ((v * exposure).clamp(0.0, 1.0).powf(1.0 / 2.2) * 255.0 + 0.5) as u8)
-        .collect();
-    encode_png(path, w, h, png::ColorType::Grayscale, &data)
-}
-
-/// 8-bit pixels (`color`'s channels, row by row) to a PNG file.
-pub fn encode_png(
-    path: &Path,
-    w: usize,
-    h: usize,
-    color: png::ColorType,
-    data: &[u8],
-) -> std::io::Result<()> {
-    let file = std::io::BufWriter::new(std::fs::File::create(path)?);
-    let mut enc = png::Encoder::new(file, w as u32, h as u32);
-    enc.set_color(color);
-    enc.set_depth(png::BitDepth::Eight);
-    let mut writer = enc.write_header().map_err(std::io::Error::other)?;
-    writer
-        .write_image_data(data)
-        .map_err(std::io::Error::other)?;
-    writer.finish().map_err(std::io::Error::other)
 }

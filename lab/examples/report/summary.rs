@@ -343,7 +343,7 @@ pub fn write_all(a: &All, out: &Path, summary_md: &str) -> std::io::Result<()> {
     let mut html = String::from(
         "<!doctype html><meta charset=\"utf-8\"><title>trisample report</title>\n<style>body{font-family:sans-serif;max-width:1400px;margin:auto}img{image-rendering:pixelated;margin:2px}figure{display:inline-block;margin:4px}pre{font-size:12px}</style>\n<h1>trisample report</h1>\n",
     );
-    html.push_str(crate::seed_conditions::HTML_SCRIPT);
+    html.push_str(crate::seed_output::HTML_SCRIPT);
     html.push_str(a.seed_html);
     html.push_str("<h2>Figures</h2>\n");
     for f in a.figures {
