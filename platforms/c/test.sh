@@ -13,6 +13,8 @@
 #                    into target/c-test/contract_cases.h; CONTRACT names another table)
 #   docs/c.md        its example, compared with the output printed below it there
 #   test/minimal.c   the three fixed Basu–Owen functions only (for the size report)
+# and, before them, test/drift.py: the header's per-mapping functions against the Rust
+# mappings and public items (a mapping or family function added on one side only).
 # Then reports the code size the C API adds to the Cortex-M4 firmware. The last line is
 # the pass/fail summary. Needs .ci/steps/05-setup-targets.sh (rustup targets, cbindgen,
 # qemu-system-arm, gcc-arm-none-eabi, libnewlib-arm-none-eabi).
@@ -160,6 +162,23 @@ if command -v g++ >/dev/null; then
   else
     fail "trisample.h does not compile as C++11"
   fi
+fi
+
+# The C glue writes one set of functions per mapping out by hand: test/drift.py checks
+# them against the Rust side (the mapping! table, tests/public_api.txt), and must fail
+# naming the function when one is deleted from a copy of the header.
+if python3 test/drift.py >"$out/drift.txt"; then
+  ok "$(tail -1 "$out/drift.txt" | sed 's/^drift: ok, //')"
+else
+  fail "C functions and Rust mappings drifted apart (test/drift.py):"
+  grep -v '^drift: FAILED' "$out/drift.txt" | head -20 || true
+fi
+awk '/^int trisample_square_root_invert_slice\(/ {s = 1} s && /;$/ {s = 0; next} !s' \
+  include/trisample.h >"$out/drift-tampered.h"
+if python3 test/drift.py --header "$out/drift-tampered.h" >"$out/drift-tampered.txt" ||
+  ! grep -q '^drift: missing in trisample.h: trisample_square_root_invert_slice ' \
+    "$out/drift-tampered.txt"; then
+  fail "test/drift.py did not notice a deleted C function"
 fi
 
 # test/order.c must call every function of the header that returns a status.
