@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
-"""Integration error and throughput of `sample mesh` against the tools users have.
+"""Integration error, exact counts, seeds and throughput of the Python package
+`trisample` (platforms/python) against the mesh samplers users have.
 
-Outside `cargo test` (it needs numpy, and optionally trimesh and open3d from PyPI):
+Outside `cargo test` (it needs numpy and the package; trimesh, Open3D and PyTorch3D are
+optional, each skipped when it does not import):
 
-    cargo build --release -p trisample-cli --example sample
-    pip install numpy trimesh open3d        # trimesh / open3d are optional
-    python3 lab/mesh_compare.py [--out docs/mesh-results.md] [--svg docs/mesh-points.svg]
+    pip install platforms/python            # builds the wheel (cargo needed)
+    pip install trimesh scipy open3d        # optional; scipy for sample_surface_even
+    pip install torch pytorch3d             # optional; skipped when it does not install
+    python3 lab/mesh_compare.py [--out results.md] [--svg points.svg]
 
-Two meshes are generated and written as OBJ (under a temporary directory):
+Two meshes are generated (vertices rounded to float32, the package's positions, so that
+every sampler and every reference sees the same mesh):
   * `icosphere`: a level-3 icosphere (1,280 faces) whose vertices are pushed by a smooth
     deterministic warp and a seeded jitter, so the triangle areas spread over two orders
     of magnitude (the output gives the max/min ratio);
@@ -17,37 +21,48 @@ Integrands: smooth f(x) = exp(0.7 x + 0.3 y) cos(1.5 z) (x, y, z scaled to the
 unit box of the mesh) and the half-space indicator [n·x > d] through the centre of the box
 (an oblique plane). References: the smooth integral by a 7-point degree-5 rule on every
 face subdivided 64 times; the indicator exactly, by clipping each face by the plane.
-RMSE is over R randomizations (sets) at each N; `ours` is the default (base-4 van der
-Corput, Cranley-Patterson rotated), `ours-owen` the Owen scramble, `ours-exact` the
-exactly-N form, `random` the CLI's `--random` (independent area-weighted points, what
-trimesh and Open3D's uniform sampler do). Throughput: ours through `sample mesh
---throughput` (the library's slice form; no text), trimesh and Open3D in-process, on the
-icosphere at N = 2^20.
+RMSE is over R randomizations (sets) at each N; `ours` is `Mesh.sample` with the default
+method (base-4 van der Corput, Cranley-Patterson rotated), `ours-owen` method="owen4",
+`ours-exact` method="exact", `random` method="random" (independent area-weighted points,
+what trimesh's sample_surface and Open3D's uniform sampler do). `trimesh-even` is
+sample_surface_even, which returns fewer points than asked: its estimate averages what it
+returned (the mean count is printed). Then a table of counts and seeds at N = 4,000 (the
+count of trimesh issue 558): the points returned, and whether the same seed gives the
+same points twice. Throughput: every sampler in-process (ours: the whole `Mesh.sample`
+call, output arrays included), on the icosphere, best of 3.
 """
 
 import argparse
 import os
 import platform
-import subprocess
 import sys
-import tempfile
 import time
 
 import numpy as np
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-TOOL = os.path.join(ROOT, "target", "release", "examples", "sample")
-if os.environ.get("CARGO_TARGET_DIR"):
-    TOOL = os.path.join(os.environ["CARGO_TARGET_DIR"], "release", "examples", "sample")
-
+try:
+    import trisample
+except ImportError:
+    sys.exit("the package is missing: pip install platforms/python")
 try:
     import trimesh
+    import trimesh.sample
 except Exception:  # noqa: BLE001 - optional
     trimesh = None
+try:
+    import scipy  # noqa: F401 - sample_surface_even needs it
+except Exception:  # noqa: BLE001 - optional
+    scipy = None
 try:
     import open3d as o3d
 except Exception:  # noqa: BLE001 - optional
     o3d = None
+try:
+    import torch
+    from pytorch3d.ops import sample_points_from_meshes
+    from pytorch3d.structures import Meshes
+except Exception as e:  # noqa: BLE001 - optional, and often not installable
+    torch, PYTORCH3D_MISSING = None, f"{type(e).__name__}: {e}"
 
 
 # ---------------------------------------------------------------- meshes
@@ -97,12 +112,6 @@ def rod(around=24, rings=120, length=20.0, radius=0.1):
             c, d = a + around, b + around
             f += [[a, b, d], [a, d, c]]
     return v, np.array(f, dtype=np.int64)
-
-
-def write_obj(path, v, f):
-    with open(path, "w") as out:
-        out.write("".join(f"v {x:.9g} {y:.9g} {z:.9g}\n" for x, y, z in v))
-        out.write("".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in f))
 
 
 def face_areas(v, f):
@@ -170,16 +179,29 @@ def reference_indicator(v, f, g):
 # ---------------------------------------------------------------- samplers
 
 
-def run_ours(obj, n, sets, extra):
-    out = subprocess.run([TOOL, "mesh", "--obj", obj, "--count", str(n), "--sets", str(sets),
-                          "--seed", "1"] + extra, check=True, capture_output=True).stdout
-    data = np.array(out.split(), dtype=float).reshape(-1, 9)
-    return [data[data[:, 0] == s, 6:9] for s in range(sets)]
+def run_ours(mesh, n, sets, method, seed=1):
+    points, _, _ = mesh.sample(n, sets=sets, seed=seed, method=method)
+    return list(points.astype(np.float64).reshape(sets, n, 3))
 
 
-def run_trimesh(v, f, n, sets):
+def run_trimesh(v, f, n, sets, seed=1):
     m = trimesh.Trimesh(v, f, process=False)
-    return [np.asarray(trimesh.sample.sample_surface(m, n, seed=s)[0]) for s in range(sets)]
+    return [np.asarray(trimesh.sample.sample_surface(m, n, seed=seed + s)[0]) for s in range(sets)]
+
+
+def run_trimesh_even(v, f, n, sets, seed=1):
+    m = trimesh.Trimesh(v, f, process=False)
+    return [np.asarray(trimesh.sample.sample_surface_even(m, n, seed=seed + s)[0])
+            for s in range(sets)]
+
+
+def run_pytorch3d(v, f, n, sets, seed=1):
+    m = Meshes(verts=[torch.tensor(v, dtype=torch.float32)], faces=[torch.tensor(f)])
+    out = []
+    for s in range(sets):
+        torch.manual_seed(seed + s)
+        out.append(sample_points_from_meshes(m, n)[0].numpy().astype(np.float64))
+    return out
 
 
 def o3d_mesh(v, f):
@@ -189,18 +211,18 @@ def o3d_mesh(v, f):
     return m
 
 
-def run_o3d_uniform(v, f, n, sets):
+def run_o3d_uniform(v, f, n, sets, seed=1):
     m, out = o3d_mesh(v, f), []
     for s in range(sets):
-        o3d.utility.random.seed(s + 1)
+        o3d.utility.random.seed(seed + s)
         out.append(np.asarray(m.sample_points_uniformly(number_of_points=n).points))
     return out
 
 
-def run_o3d_poisson(v, f, n, sets):
+def run_o3d_poisson(v, f, n, sets, seed=1):
     m, out = o3d_mesh(v, f), []
     for s in range(sets):
-        o3d.utility.random.seed(s + 1)
+        o3d.utility.random.seed(seed + s)
         out.append(np.asarray(m.sample_points_poisson_disk(number_of_points=n).points))
     return out
 
@@ -213,6 +235,34 @@ def rmse(estimates, exact):
     return float(np.sqrt(np.mean((e - exact) ** 2)))
 
 
+def versions():
+    return (f"python {platform.python_version()}, numpy {np.__version__}, "
+            f"trisample {trisample.__version__}, "
+            f"trimesh {trimesh.__version__ if trimesh else 'not installed'}"
+            f"{'' if scipy or not trimesh else ' (no scipy: no sample_surface_even)'}, "
+            f"open3d {o3d.__version__ if o3d else 'not installed'}, "
+            + (f"torch {torch.__version__} with pytorch3d" if torch
+               else f"pytorch3d not installed ({PYTORCH3D_MISSING.splitlines()[0]})"))
+
+
+def samplers_for(mesh, v, f):
+    """(name, fn(n, sets, seed) -> list of point arrays) of every available sampler."""
+    out = [("ours", lambda n, s, seed=1: run_ours(mesh, n, s, "cp", seed)),
+           ("ours-owen", lambda n, s, seed=1: run_ours(mesh, n, s, "owen4", seed)),
+           ("ours-exact", lambda n, s, seed=1: run_ours(mesh, n, s, "exact", seed)),
+           ("random", lambda n, s, seed=1: run_ours(mesh, n, s, "random", seed))]
+    if trimesh:
+        out.append(("trimesh", lambda n, s, seed=1: run_trimesh(v, f, n, s, seed)))
+        if scipy:
+            out.append(("trimesh-even", lambda n, s, seed=1: run_trimesh_even(v, f, n, s, seed)))
+    if o3d:
+        out.append(("o3d-uniform", lambda n, s, seed=1: run_o3d_uniform(v, f, n, s, seed)))
+        out.append(("o3d-poisson", lambda n, s, seed=1: run_o3d_poisson(v, f, n, s, seed)))
+    if torch:
+        out.append(("pytorch3d", lambda n, s, seed=1: run_pytorch3d(v, f, n, s, seed)))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", default=None, help="write the markdown here too")
@@ -220,24 +270,21 @@ def main():
     ap.add_argument("--sets", type=int, default=32, help="randomizations per N")
     ap.add_argument("--max-log4", type=int, default=8, help="largest N = 4^k (8: 65,536)")
     ap.add_argument("--poisson-max", type=int, default=4096, help="largest N for Poisson disk")
+    ap.add_argument("--even-max", type=int, default=16384,
+                    help="largest N for trimesh's sample_surface_even")
+    ap.add_argument("--throughput-n", type=int, default=1 << 20, help="points per timed call")
     args = ap.parse_args()
-    if not os.path.exists(TOOL):
-        sys.exit(f"{TOOL} is missing: cargo build --release -p trisample-cli --example sample")
-    tmp = tempfile.mkdtemp(prefix="mesh-compare-")
-    meshes = {"icosphere": icosphere(), "rod": rod()}
+    # Vertices rounded to float32 (the package's positions): one mesh for every sampler.
+    meshes = {name: (v.astype(np.float32).astype(np.float64), f)
+              for name, (v, f) in {"icosphere": icosphere(), "rod": rod()}.items()}
     lines = []
     say = lambda s="": (print(s, flush=True), lines.append(s))  # noqa: E731
     say(f"machine: {platform.machine()}, {os.cpu_count()} cores, {platform.platform()}; "
-        f"python {platform.python_version()}, numpy {np.__version__}, "
-        f"trimesh {trimesh.__version__ if trimesh else 'not installed'}, "
-        f"open3d {o3d.__version__ if o3d else 'not installed'}")
+        + versions())
     say(f"sets (randomizations) per N: {args.sets}")
     ns = [4 ** k for k in range(4, args.max_log4 + 1)]
     for name, (v, f) in meshes.items():
-        obj = os.path.join(tmp, name + ".obj")
-        write_obj(obj, v, f)
-        # What the CLI reads: the written (rounded) coordinates.
-        v = np.loadtxt([l for l in open(obj) if l.startswith("v ")], usecols=(1, 2, 3))
+        mesh = trisample.Mesh(v, f)
         area = face_areas(v, f)
         g = Integrands(v)
         exact = {"smooth": reference_smooth(v, f, g), "indicator": reference_indicator(v, f, g)}
@@ -246,77 +293,91 @@ def main():
             f"max/min triangle area {area.max() / area.min():.1f}")
         say(f"reference integrals: smooth {exact['smooth']:.12g}, "
             f"indicator {exact['indicator']:.12g}")
-        samplers = [("ours", lambda n, s: run_ours(obj, n, s, [])),
-                    ("ours-owen", lambda n, s: run_ours(obj, n, s, ["--owen4"])),
-                    ("ours-exact", lambda n, s: run_ours(obj, n, s, ["--exact"])),
-                    ("random", lambda n, s: run_ours(obj, n, s, ["--random"]))]
-        if trimesh:
-            samplers.append(("trimesh", lambda n, s: run_trimesh(v, f, n, s)))
-        if o3d:
-            samplers.append(("o3d-uniform", lambda n, s: run_o3d_uniform(v, f, n, s)))
-            samplers.append(("o3d-poisson", lambda n, s: run_o3d_poisson(v, f, n, s)))
-        results = {}
+        samplers = samplers_for(mesh, v, f)
+        results, even_counts = {}, {}
         for sname, fn in samplers:
             for n in ns:
                 if sname == "o3d-poisson" and n > args.poisson_max:
                     continue
-                sets = args.sets if sname != "o3d-poisson" else min(args.sets, 8)
+                if sname == "trimesh-even" and n > args.even_max:
+                    continue
+                sets = args.sets if sname not in ("o3d-poisson", "trimesh-even") else min(args.sets, 8)
                 pts = fn(n, sets)
+                if sname == "trimesh-even":
+                    even_counts[n] = np.mean([len(p) for p in pts])
                 for iname in exact:
                     est = [area.sum() * np.mean(getattr(g, iname)(p)) for p in pts]
                     results[(sname, iname, n)] = rmse(est, exact[iname])
+        snames = [s for s, _ in samplers]
+        ratios = [("trimesh", "ours")] if "trimesh" in snames else []
+        ratios += [("random", "ours"), ("random", "ours-owen")]
         for iname in exact:
             say()
             say(f"### {name}, {iname}: RMSE (relative to the integral)")
             say()
-            snames = [s for s, _ in samplers]
-            say("| N | " + " | ".join(snames) + " | variance: random / ours | random / ours-owen |")
-            say("|---:|" + "---:|" * (len(snames) + 2))
+            say("| N | " + " | ".join(snames) + " | "
+                + " | ".join(f"variance: {a} / {b}" for a, b in ratios) + " |")
+            say("|---:|" + "---:|" * (len(snames) + len(ratios)))
             for n in ns:
                 row = []
                 for s in snames:
                     r = results.get((s, iname, n))
                     row.append("" if r is None else f"{r / abs(exact[iname]):.3g}")
-                ratio = (results[("random", iname, n)] / results[("ours", iname, n)]) ** 2
-                owen = (results[("random", iname, n)] / results[("ours-owen", iname, n)]) ** 2
-                say(f"| {n:,} | " + " | ".join(row) + f" | {ratio:.0f}x | {owen:.0f}x |")
-    # Throughput on the icosphere at 2^20 points.
+                for a, b in ratios:
+                    row.append(f"{(results[(a, iname, n)] / results[(b, iname, n)]) ** 2:.0f}x")
+                say(f"| {n:,} | " + " | ".join(row) + " |")
+        if even_counts:
+            say()
+            say("trimesh-even, mean points returned: "
+                + ", ".join(f"{c:,.0f} of {n:,}" for n, c in even_counts.items()))
+    # Exact counts and seeds, on the icosphere.
     v, f = meshes["icosphere"]
-    obj = os.path.join(tmp, "icosphere.obj")
-    n = 1 << 20
+    mesh = trisample.Mesh(v, f)
+    n = 4000
     say()
-    say(f"### throughput, icosphere ({len(f)} triangles), N = {n:,} points, best of 3")
+    say(f"### counts and seeds, icosphere, N = {n:,} asked")
+    say()
+    say("| sampler | points returned | same seed, same points | another seed, other points |")
+    say("|---|---:|:-:|:-:|")
+    for sname, fn in samplers_for(mesh, v, f):
+        a, b, c = fn(n, 1, 7)[0], fn(n, 1, 7)[0], fn(n, 1, 8)[0]
+        same = a.shape == b.shape and np.array_equal(a, b)
+        other = not (a.shape == c.shape and np.array_equal(a, c))
+        say(f"| {sname} | {len(a):,} | {'yes' if same else 'no'} | {'yes' if other else 'no'} |")
+    # Throughput on the icosphere.
+    n = args.throughput_n
+    even_n = min(n, 1 << 16)
+    say()
+    say(f"### throughput, icosphere ({len(f)} triangles), N = {n:,} points a call "
+        "(unless noted), best of 3, one thread")
     say()
     say("| sampler | points/s |")
     say("|---|---:|")
-    for label, extra in [("ours (sample_slice, CP-rotated vdC)", []),
-                         ("ours (sample_slice, Owen-scrambled vdC)", ["--owen4"]),
-                         ("ours (sample_exact)", ["--exact"])]:
-        best = 0
-        for _ in range(3):
-            out = subprocess.run([TOOL, "mesh", "--obj", obj, "--count", str(n), "--throughput"] + extra,
-                                 check=True, capture_output=True, text=True).stdout
-            best = max(best, float(out.split("points_per_second")[1].split()[0]))
-        say(f"| {label} | {best:,.0f} |")
-    timed = []
+    timed = [(f"trisample Mesh.sample, method=\"{m}\"", n, lambda m=m: mesh.sample(n, method=m))
+             for m in ("cp", "owen4", "exact", "random")]
     if trimesh:
-        m = trimesh.Trimesh(v, f, process=False)
-        timed.append(("trimesh.sample.sample_surface", lambda: trimesh.sample.sample_surface(m, n)))
+        tm = trimesh.Trimesh(v, f, process=False)
+        timed.append(("trimesh.sample.sample_surface", n, lambda: trimesh.sample.sample_surface(tm, n)))
+        if scipy:
+            timed.append((f"trimesh.sample.sample_surface_even (N = {even_n:,} asked; per point "
+                          "asked)", even_n, lambda: trimesh.sample.sample_surface_even(tm, even_n)))
     if o3d:
         om = o3d_mesh(v, f)
-        timed.append(("open3d sample_points_uniformly", lambda: om.sample_points_uniformly(n)))
-        timed.append(("open3d sample_points_poisson_disk (N = 4,096)",
+        timed.append(("open3d sample_points_uniformly", n, lambda: om.sample_points_uniformly(n)))
+        timed.append(("open3d sample_points_poisson_disk (N = 4,096)", 4096,
                       lambda: om.sample_points_poisson_disk(4096)))
-    for label, fn in timed:
+    if torch:
+        pm = Meshes(verts=[torch.tensor(v, dtype=torch.float32)], faces=[torch.tensor(f)])
+        timed.append(("pytorch3d sample_points_from_meshes", n, lambda: sample_points_from_meshes(pm, n)))
+    for label, count, fn in timed:
         best = float("inf")
         for _ in range(3):
             t0 = time.perf_counter()
             fn()
             best = min(best, time.perf_counter() - t0)
-        count = 4096 if "poisson" in label else n
         say(f"| {label} | {count / best:,.0f} |")
     if args.svg:
-        figure(args.svg, meshes["icosphere"], os.path.join(tmp, "icosphere.obj"))
+        figure(args.svg, meshes["icosphere"], trisample.Mesh(*meshes["icosphere"]))
         say()
         say(f"figure: {args.svg}")
     if args.out:
@@ -324,12 +385,12 @@ def main():
             out.write("\n".join(lines) + "\n")
 
 
-def figure(path, mesh, obj, n=1024):
+def figure(path, mesh, sampler, n=1024):
     """Points on the icosphere's front half (orthographic, looking down -y): ours next
     to area-weighted random, same N."""
     v, f = mesh
-    panels = [("ours (CP-rotated vdC, base 4)", run_ours(obj, n, 1, [])[0]),
-              ("area-weighted random", run_ours(obj, n, 1, ["--random"])[0])]
+    panels = [("ours (CP-rotated vdC, base 4)", run_ours(sampler, n, 1, "cp")[0]),
+              ("area-weighted random", run_ours(sampler, n, 1, "random")[0])]
     w, h, pad = 360, 360, 20
     lo, hi = v[:, [0, 2]].min(0), v[:, [0, 2]].max(0)
     scale = (w - 2 * pad) / (hi - lo).max()
