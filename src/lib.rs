@@ -14,6 +14,7 @@ mod error;
 mod float_math;
 pub mod generators;
 mod geometry;
+pub mod light_sampling;
 pub mod mesh;
 mod sample_format;
 pub mod spherical;

@@ -40,6 +40,9 @@ use trisample::generators::sobol::{Sobol02, sobol_dimension1, sobol02};
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
 use trisample::generators::{Generator, Sequence};
 use trisample::light_choice::{self, LightGeometry, TwoDimensionalSamples};
+use trisample::light_sampling::{
+    self, TriangleLightSampler, bilinear_pdf, invert_bilinear, sample_bilinear,
+};
 use trisample::mesh::{self, Mesh, MeshError};
 use trisample::spherical::{SphericalTriangle, solid_angle};
 use trisample::triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
@@ -432,6 +435,34 @@ fn exercise() {
         keep(t.sample_slice(any(&[[0.0f32; 2]; 8][..]), any(&mut dirs[..])));
         keep(t.sample_basu_owen_slice(any(&samples[..]), any(&mut dirs[..])));
     }
+
+    // Triangle lights as pbrt-v4 samples them (light_sampling), on any inputs.
+    keep(sample_bilinear(any([0.0; 2]), any([0.0; 4])));
+    keep(invert_bilinear(any([0.0; 2]), any([0.0; 4])));
+    keep(bilinear_pdf(any([0.0; 2]), any([0.0; 4])));
+    let light = TriangleLightSampler::new(any(v), any([0.0; 3]), any([0.0; 3]));
+    keep((light.strategy(), light.solid_angle(), light.weights()));
+    keep(light.sample(any([0.0; 2])));
+    keep(light.sample_basu_owen(any(0)));
+    keep(light.pdf(any([0.0; 3])));
+    keep(light_sampling::sample_pbrt_v4(
+        any(v),
+        any([0.0; 3]),
+        any([0.0; 3]),
+        any([0.0; 2]),
+    ));
+    keep(light_sampling::sample_pbrt_v4_basu_owen(
+        any(v),
+        any([0.0; 3]),
+        any([0.0; 3]),
+        any(0),
+    ));
+    keep(light_sampling::pdf_pbrt_v4(
+        any(v),
+        any([0.0; 3]),
+        any([0.0; 3]),
+        any([0.0; 3]),
+    ));
 
     // Error messages.
     if let Err(e) = <trisample::BasuOwen as trisample::Mapping>::sample_slice(
