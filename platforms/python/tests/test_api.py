@@ -212,6 +212,7 @@ ERRORS = [
     (lambda: SQUARE.sample(3, seed=1.5), TypeError, "seed must be an integer"),
     (lambda: SQUARE.sample(3, method="sobol"), ValueError, "method must be one of"),
     (lambda: SQUARE.sample(3, method=None), TypeError, "method must be one of"),
+    (lambda: SQUARE.sample(2**32, sets=2**32 - 1), MemoryError, "count = 4294967296, sets = 4294967295"),
 ]
 
 
@@ -304,6 +305,24 @@ def big_mesh():
     v = rng.random((3000, 3))
     f = rng.integers(0, 3000, (5000, 3))
     return trisample.Mesh(v, f)
+
+
+def test_threads_sample_one_mesh_at_once():
+    # The mesh is immutable: threads may share it (each call releases the GIL).
+    m = big_mesh()
+    want = m.sample(100_000, seed=5)
+    got = [None] * 4
+
+    def work(k):
+        got[k] = m.sample(100_000, seed=5)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for g in got:
+        assert all(np.array_equal(x, y) for x, y in zip(g, want))
 
 
 def test_long_calls_release_the_gil():

@@ -662,9 +662,15 @@ class Mesh:
         if method not in _METHODS:
             raise ValueError(f"method must be one of {', '.join(_METHODS)}, got {method!r}")
         total = n * k
-        points = np.empty((total, 3), dtype=np.float32)
-        face = np.empty(total, dtype=np.int64)
-        barycentric = np.empty((total, 3), dtype=np.float64)
+        try:
+            points = np.empty((total, 3), dtype=np.float32)
+            face = np.empty(total, dtype=np.int64)
+            barycentric = np.empty((total, 3), dtype=np.float64)
+        except (MemoryError, ValueError) as e:
+            raise MemoryError(
+                f"count = {n}, sets = {k}: {total} points need {44 * total} bytes of "
+                f"output ({e})"
+            ) from None
         self._native.sample(
             n, k, s, method, points.reshape(-1), face, barycentric.reshape(-1)
         )
