@@ -647,6 +647,59 @@ impl NativeMesh {
     }
 }
 
+/// Flat vertices and triangle indices.
+type ObjArrays<'py> = (Bound<'py, PyArray1<f32>>, Bound<'py, PyArray1<u32>>);
+
+/// An OBJ file's vertices (`3·V` float32) and triangles (`3·F` indices), as the CLI's
+/// `mesh` command reads it: `tobj` with triangulation (polygons fanned into consecutive
+/// triangles), line elements (`l`) not faces, the objects' positions concatenated in
+/// file order. A file tobj refuses is a `ValueError`; the CLI's line-by-line diagnosis
+/// is not repeated here (`Mesh` checks the values).
+#[pyfunction]
+fn read_obj<'py>(py: Python<'py>, path: std::path::PathBuf) -> PyResult<ObjArrays<'py>> {
+    let shown = path.display().to_string();
+    let bytes = std::fs::read(&path)?;
+    let text = String::from_utf8(bytes)
+        .map_err(|_| value_error(format!("path: {shown} is not UTF-8 text")))?;
+    // Line elements are not faces: tobj would make triangles of those with three or
+    // more vertices (the CLI blanks them, keeping the line numbers).
+    let text: String = text
+        .split_inclusive('\n')
+        .map(|line| match line.split_whitespace().next() {
+            Some("l") => "\n",
+            _ => line,
+        })
+        .collect();
+    let options = tobj::LoadOptions {
+        triangulate: true,
+        single_index: false,
+        ..tobj::LoadOptions::default()
+    };
+    let (models, _) = py
+        .detach(|| {
+            tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| {
+                Err(tobj::LoadError::OpenFileFailed)
+            })
+        })
+        .map_err(|e| value_error(format!("path: {shown} is not a valid OBJ file ({e})")))?;
+    let (mut positions, mut indices) = (Vec::new(), Vec::new());
+    for m in &models {
+        let base = u32::try_from(positions.len() / 3)
+            .map_err(|_| value_error(format!("path: {shown} has too many vertices")))?;
+        positions.extend_from_slice(&m.mesh.positions[..m.mesh.positions.len() / 3 * 3]);
+        for &k in &m.mesh.indices[..m.mesh.indices.len() / 3 * 3] {
+            indices.push(
+                base.checked_add(k)
+                    .ok_or_else(|| value_error(format!("path: {shown} has too many vertices")))?,
+            );
+        }
+    }
+    Ok((
+        PyArray1::from_vec(py, positions),
+        PyArray1::from_vec(py, indices),
+    ))
+}
+
 /// The native module.
 #[pymodule]
 fn _trisample(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -657,6 +710,7 @@ fn _trisample(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(van_der_corput4, m)?)?;
     m.add_function(wrap_pyfunction!(sobol02, m)?)?;
     m.add_function(wrap_pyfunction!(pmj02, m)?)?;
+    m.add_function(wrap_pyfunction!(read_obj, m)?)?;
     m.add_class::<NativeMesh>()?;
     m.add("CHUNK", CHUNK)?;
     Ok(())

@@ -126,7 +126,36 @@ def run_cli(cli: Path, obj: Path, count: int, sets: int, seed: int, method: str)
     }
 
 
-MESHES = ["mesh_positions", "mesh_positions_i32", "uneven", "icosphere"]
+# Polygons, negative (relative) indices, texture and normal references, a line
+# element, groups and objects, comments: what OBJ exporters write.
+FEATURES_OBJ = """\
+# exporter output
+mtllib none.mtl
+o first
+v 0 0 0
+v 2 0 0
+v 2 1 0.5
+v 0 1 0
+v 1 2 0.25
+vt 0 0
+vt 1 0
+vt 1 1
+vn 0 0 1
+g cap
+usemtl red
+f 1/1/1 2/2/1 3/3/1 5/3/1 4/1/1
+l 1 2 3
+o second
+v 3 0 1
+v 4 0 1.5
+v 4 1.5 1
+v 3 1 2
+s 1
+f -4//1 -3//1 -2//1 -1//1
+f 6 7 9
+"""
+
+MESHES = ["mesh_positions", "mesh_positions_i32", "uneven", "icosphere", "features"]
 CASES = [
     # (count, sets, seed)
     (1, 3, 0),
@@ -142,6 +171,7 @@ def objs(repo, tmp_path_factory):
     texts = golden_meshes(repo)
     texts["uneven"] = uneven_mesh(repo)
     texts["icosphere"] = icosphere_obj()
+    texts["features"] = FEATURES_OBJ
     paths = {}
     for name, text in texts.items():
         p = d / f"{name}.obj"
@@ -152,6 +182,11 @@ def objs(repo, tmp_path_factory):
 
 def compare(cli, obj, text, count, sets, seed, method):
     vertices, faces = read_obj(text)
+    # The package's reader gives the same triangles as this test's (corner by corner;
+    # tobj numbers the vertices per object, in the order the faces use them).
+    v2, f2 = trisample.read_obj(obj)
+    assert v2.dtype == np.float32 and f2.dtype == np.int64
+    assert np.array_equal(v2[f2], vertices[faces])
     mesh = trisample.Mesh(vertices, faces)
     points, face, barycentric = mesh.sample(count, sets=sets, seed=seed, method=method)
     want = run_cli(cli, obj, count, sets, seed, method)
@@ -191,3 +226,19 @@ def test_zero_points_and_zero_sets(objs):
     for count, sets in [(0, 3), (5, 0)]:
         p, f, b = mesh.sample(count, sets=sets)
         assert p.shape == (0, 3) and f.shape == (0,) and b.shape == (0, 3)
+
+
+def test_read_obj_errors(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        trisample.read_obj(tmp_path / "missing.obj")
+    bad = tmp_path / "bad.obj"
+    bad.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")
+    with pytest.raises((ValueError, IndexError)) as info:
+        trisample.Mesh(*trisample.read_obj(bad))
+    assert str(info.value).startswith(("path", "faces"))
+    binary = tmp_path / "binary.obj"
+    binary.write_bytes(b"v 0 0 0\n\xff\xfe")
+    with pytest.raises(ValueError, match="^path: .* is not UTF-8 text"):
+        trisample.read_obj(binary)
+    with pytest.raises(TypeError, match="^path must be"):
+        trisample.read_obj(3)

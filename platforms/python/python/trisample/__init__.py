@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import numbers
 import operator
+import os
 import warnings
 
 import numpy as np
@@ -43,6 +44,7 @@ __all__ = [
     "low_distortion_sample",
     "low_distortion_sample_f32",
     "pmj02",
+    "read_obj",
     "sobol02",
     "square_root_invert",
     "square_root_invert_f32",
@@ -543,6 +545,35 @@ def _faces(x, vertex_count):
         f"a face index is an integer in 0..{vertex_count} (the vertex count)",
         error=IndexError,
     )
+
+
+def read_obj(path):
+    """An OBJ file's ``(vertices, faces)`` as the command line's ``trisample mesh``
+    reads it: vertices ``(V, 3)`` float32 (each decimal parsed straight to float32),
+    faces ``(F, 3)`` int64 in file order, polygons fanned from their first vertex into
+    consecutive triangles, line elements (``l``) not faces, the objects one after
+    another. ``Mesh(*read_obj(path))`` then samples the CLI's points for that file.
+
+    A missing file is an ``OSError`` (``FileNotFoundError``), a file the OBJ reader
+    refuses a ``ValueError``; the values are checked by :class:`Mesh`.
+
+    >>> import os, tempfile, trisample
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     path = os.path.join(d, "quad.obj")
+    ...     with open(path, "w") as f:
+    ...         _ = f.write("v 0 0 0\\nv 1 0 0\\nv 1 1 0\\nv 0 1 0\\nf 1 2 3 4\\n")
+    ...     vertices, faces = trisample.read_obj(path)
+    >>> vertices.shape, faces.tolist()
+    ((4, 3), [[0, 1, 2], [0, 2, 3]])
+    """
+    try:
+        p = os.fsdecode(os.fspath(path))
+    except TypeError:
+        raise TypeError(
+            f"path must be a str, bytes or os.PathLike, got {type(path).__name__}"
+        ) from None
+    vertices, faces = _trisample.read_obj(p)
+    return vertices.reshape(-1, 3), faces.astype(np.int64).reshape(-1, 3)
 
 
 class Mesh:

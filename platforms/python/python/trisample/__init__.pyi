@@ -1,5 +1,6 @@
 """Type stubs of the Python package `trisample` (docs/python.md)."""
 
+import os
 from typing import Literal, Optional, Tuple, Union
 
 import numpy as np
@@ -37,6 +38,9 @@ def sobol02(
     count: _Int, *, randomization: _Randomization = None, seed: _Int = 0, start: _Int = 0
 ) -> _U32: ...
 def pmj02(count: _Int, *, blue_noise: bool = False, seed: _Int = 0) -> _U32: ...
+def read_obj(
+    path: Union[str, bytes, "os.PathLike[str]", "os.PathLike[bytes]"],
+) -> Tuple[_F32, npt.NDArray[np.int64]]: ...
 
 class Mesh:
     def __init__(self, vertices: npt.ArrayLike, faces: npt.ArrayLike) -> None: ...
