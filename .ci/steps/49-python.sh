@@ -3,8 +3,9 @@
 # built with maturin (from PyPI, in a venv of its own), installed into a fresh venv with
 # pytest and numpy from PyPI, and its tests run there (the golden vectors, the contract
 # suite, Mesh.sample against the CLI, the stubs and the docstrings' examples). trimesh
-# and Open3D are not needed. Cold on the 2-core VM: about 3 minutes, most of it the
-# wheel's release build.
+# and Open3D are not needed. Measured on the 2-core VM: 50 s with warm build caches; in
+# a fresh clone (everything cold, the CLI included) 2 min 26 s of CPU, 7 min 44 s of
+# wall time with the machine at load 8 (other builds).
 set -euo pipefail
 repo=$(pwd)
 work=$(mktemp -d)
