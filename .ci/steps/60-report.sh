@@ -25,4 +25,16 @@ for b in pbrt-style fresh pbrt-style+hybrid fresh+hybrid; do
   grep -q "^large,16,$b,on,image," "$out/seed_conditions.csv" || { echo "report: no $b row in seed_conditions.csv"; exit 1; }
 done
 if grep -Eq ',(NaN|inf)' "$out/seed_conditions.csv"; then echo "report: non-finite ratio in seed_conditions.csv"; exit 1; fi
+# Issue 23's CSV: its header, every row (2 lights x 3 spp x 2 baselines x 2 MIS x 7
+# methods x 4 regions), pbrt-v4's rows exactly 1 (the ratio's denominator), finite.
+ls="$out/light_sampling.csv"
+[ -s "$out/light_sampling.svg" ] || { echo "report: missing light_sampling.svg"; exit 1; }
+[ "$(head -1 "$ls")" = "light,spp,baseline,mis,method,region,mse,mse_stderr,ratio,ratio_stderr" ] || { echo "report: light_sampling.csv header"; exit 1; }
+[ "$(tail -n +2 "$ls" | wc -l)" = 672 ] || { echo "report: light_sampling.csv has $(tail -n +2 "$ls" | wc -l) rows, not 672"; exit 1; }
+for m in area-square-root area-basu-owen spherical-arvo spherical-basu-owen pbrt-v4 pbrt-v4-basu-owen hybrid; do
+  [ "$(grep -c ",$m," "$ls")" = 96 ] || { echo "report: light_sampling.csv: not 96 rows of $m"; exit 1; }
+done
+awk -F, 'NR > 1 && $5 == "pbrt-v4" && ($9 != "1.0000" || $10 != "0.0000") { print "report: pbrt-v4 row not 1: " $0; bad = 1 } END { exit bad }' "$ls"
+if grep -Eiq ',(nan|inf)' "$ls"; then echo "report: non-finite value in light_sampling.csv"; exit 1; fi
+grep -q '<table' "$out/index.html" || { echo "report: index.html has no HTML table"; exit 1; }
 echo "report: $(grep -o 'src="' "$out/index.html" | wc -l) linked outputs present"

@@ -10,7 +10,8 @@
 //! `report.md` (every table), `tables.csv` and `index.html` (all of it on one page);
 //! the seed's experiment under the seed's conditions (`seed_conditions.csv`,
 //! `seed_conditions.md`, `seed_*.png`) and the geometry map (`geometry_map.csv`,
-//! `geometry_law.csv`, `geometry_map.svg`).
+//! `geometry_law.csv`, `geometry_map.svg`); pbrt-v4's triangle-light sampling against
+//! Basu–Owen (`light_sampling.csv`, `light_sampling.md`, `light_sampling.svg`, `ls_*.png`).
 //! The summary table is also printed.
 
 mod convergence;
@@ -19,6 +20,8 @@ mod figures;
 mod geometry;
 mod geometry_map;
 mod images;
+mod light_sampling;
+mod md_html;
 mod methods;
 mod progress;
 mod render;
@@ -147,7 +150,26 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         geometry_map::markdown(&map)
     );
     std::fs::write(out.join("seed_conditions.md"), &seed_md)?;
-    let seed_html = seed_output::html(&seed, seed_cfg.image_spp, &seed_md);
+    // Issue 23: pbrt-v4's triangle-light sampling on the seed's scene, sharing the seed
+    // experiment's references.
+    let ls_cfg = light_sampling::Config {
+        width: seed_cfg.width,
+        height: seed_cfg.height,
+        reps: if args.quick { 3 } else { 8 },
+        threads: args.threads,
+        image_spp: 16,
+    };
+    let ls = light_sampling::run(&ls_cfg, &seed, out)?;
+    let ls_md = light_sampling::markdown(&ls, args.quick);
+    std::fs::write(out.join("light_sampling.csv"), light_sampling::csv(&ls))?;
+    std::fs::write(out.join("light_sampling.md"), &ls_md)?;
+    std::fs::write(out.join("light_sampling.svg"), light_sampling::svg(&ls))?;
+    let seed_html = format!(
+        "{}{}",
+        light_sampling::html(&ls, ls_cfg.image_spp, &ls_md),
+        seed_output::html(&seed, seed_cfg.image_spp, &seed_md)
+    );
+    let seed_md = format!("{ls_md}\n{seed_md}");
     let figures = figures::run(out)?;
     let render = render::run(&render_cfg, out)?;
     let (conv, integrands) = convergence::run(&conv_ns, conv_reps, args.threads, out)?;

@@ -64,10 +64,10 @@ pub const MIS: [&str; 2] = ["off", "on"];
 /// The CSV's regions: the whole image, then three of `render::REGIONS`.
 pub const REGIONS: [&str; 4] = ["image", "box", "lit-ground", "penumbra"];
 /// Sample dimensions, numbered as in pbrt (a 2-D request takes two).
-const DIM_PIXEL: u32 = 0;
-const DIM_LIGHT: u32 = 2;
-const DIM_BSDF: u32 = 4;
-const SETS: usize = 3;
+pub const DIM_PIXEL: u32 = 0;
+pub const DIM_LIGHT: u32 = 2;
+pub const DIM_BSDF: u32 = 4;
+pub const SETS: usize = 3;
 
 pub struct Results {
     pub lights: Vec<&'static str>,
@@ -91,6 +91,9 @@ pub struct Results {
     pub error_scale: Vec<[f64; 2]>,
     pub reference_seconds: f64,
     pub seconds: f64,
+    /// The box-filtered reference and region of every pixel, per light (shared with
+    /// [`light_sampling`](crate::light_sampling)).
+    pub references: Vec<Vec<(f64, usize)>>,
 }
 
 impl Results {
@@ -201,13 +204,13 @@ fn references(
 }
 
 /// `[0, 1)` from a 0.32 fixed-point sample.
-fn unit(u: u32) -> f64 {
+pub fn unit(u: u32) -> f64 {
     f64::from(u) * (1.0 / 4_294_967_296.0)
 }
 
 /// A cosine-weighted direction about `n` (Malley's method on Shirley–Chiu's concentric
 /// disk, as pbrt's `SampleCosineHemisphere`).
-fn cosine_direction(n: V3, u: [u32; 2]) -> V3 {
+pub fn cosine_direction(n: V3, u: [u32; 2]) -> V3 {
     let (a, b) = (2.0 * unit(u[0]) - 1.0, 2.0 * unit(u[1]) - 1.0);
     let (r, phi) = if a == 0.0 && b == 0.0 {
         (0.0, 0.0)
@@ -231,7 +234,7 @@ fn cosine_direction(n: V3, u: [u32; 2]) -> V3 {
 }
 
 /// Where the ray `o + t·d` meets the triangle, `t > 0` (Möller–Trumbore).
-fn hit_triangle(tri: &Tri, o: V3, d: V3) -> Option<f64> {
+pub fn hit_triangle(tri: &Tri, o: V3, d: V3) -> Option<f64> {
     let e1 = tri.b - tri.a;
     let e2 = tri.c - tri.a;
     let p = d.cross(e2);
@@ -301,7 +304,7 @@ fn light_pair(
 
 /// The slot of a `render` region in [`REGIONS`] (1, 2, 3), or 4 (none: the umbra and
 /// pixels that see nothing).
-fn region_slot(region: usize) -> usize {
+pub fn region_slot(region: usize) -> usize {
     match region {
         BOX => 1,
         LIT => 2,
@@ -550,6 +553,7 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
         reference_error,
         reference_seconds,
         seconds,
+        references: Vec::new(),
     };
     let mut shares = vec![[[[0u64; 2]; 4]; 2]; nl];
     for (&(baseline, si, rep), o) in jobs.iter().zip(&outputs) {
@@ -588,6 +592,7 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
         }
     }
     seed_output::write_references(out, &res, &refs)?;
+    res.references = refs;
     // A wrong MIS weight or pdf shows as a bias of several percent; sampling noise at
     // the largest spp is below 0.1% of the mean radiance even in the quick run.
     for (li, light) in res.lights.iter().enumerate() {

@@ -284,11 +284,9 @@ pub fn html(res: &Results, image_spp: usize, tables_md: &str) -> String {
             res.error_scale[li][0], res.error_scale[li][1]
         );
     }
-    s.push_str("<h3>Tables</h3>\n<pre>");
-    s.push_str(&tables_md.replace('&', "&amp;").replace('<', "&lt;"));
-    s.push_str(
-        "</pre>\n<h3>Where Basu–Owen wins: the geometry map</h3>\n<img src=\"geometry_map.svg\">\n",
-    );
+    s.push_str("<h3>Tables</h3>\n");
+    s.push_str(&crate::md_html::to_html(tables_md));
+    s.push_str("<h3>Where Basu–Owen wins: the geometry map</h3>\n<img src=\"geometry_map.svg\">\n");
     s
 }
 

@@ -341,8 +341,10 @@ pub fn write_all(a: &All, out: &Path, summary_md: &str) -> std::io::Result<()> {
     std::fs::write(out.join("tables.csv"), csv)?;
 
     let mut html = String::from(
-        "<!doctype html><meta charset=\"utf-8\"><title>trisample report</title>\n<style>body{font-family:sans-serif;max-width:1400px;margin:auto}img{image-rendering:pixelated;margin:2px}figure{display:inline-block;margin:4px}pre{font-size:12px}</style>\n<h1>trisample report</h1>\n",
+        "<!doctype html><meta charset=\"utf-8\"><title>trisample report</title>\n<style>body{font-family:sans-serif;max-width:1400px;margin:auto}img{image-rendering:pixelated;margin:2px}figure{display:inline-block;margin:4px}pre{font-size:12px}",
     );
+    html.push_str(crate::md_html::STYLE);
+    html.push_str("</style>\n<h1>trisample report</h1>\n");
     html.push_str(crate::seed_output::HTML_SCRIPT);
     html.push_str(a.seed_html);
     html.push_str("<h2>Figures</h2>\n");
@@ -397,8 +399,7 @@ pub fn write_all(a: &All, out: &Path, summary_md: &str) -> std::io::Result<()> {
             let _ = writeln!(html, "<img src=\"spherical_{name}.svg\" width=\"900\">");
         }
     }
-    html.push_str("<img src=\"discrepancy.svg\" width=\"900\">\n<h2>Tables</h2>\n<pre>");
-    html.push_str(&full.replace('&', "&amp;").replace('<', "&lt;"));
-    html.push_str("</pre>\n");
+    html.push_str("<img src=\"discrepancy.svg\" width=\"900\">\n<h2>Tables</h2>\n");
+    html.push_str(&crate::md_html::to_html(&full));
     std::fs::write(out.join("index.html"), html)
 }
