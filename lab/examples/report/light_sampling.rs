@@ -246,12 +246,12 @@ pub fn features(scene: &Scene, light: &render::Light, hit: &Hit) -> Features {
 
 /// The hybrid's rule: one pure method per pixel and light, from the first camera
 /// sample's shading point (7 shadow rays and 3 dot products per pixel and light,
-/// whatever the spp). Measured in this scene (quick run, 16 spp, MIS on): in the
-/// penumbra `area-basu-owen` wins (1.1x to 1.3x pbrt-v4 with the large light, where
-/// the warped spherical Basu–Owen form loses, 0.6x to 0.7x); on a surface whose
-/// tangent plane cuts the light (the box) `pbrt-v4-basu-owen` wins against the
-/// pbrt-style tables (1.04x to 1.2x) but not against fresh nets; on the fully lit
-/// ground pbrt-v4 is as good as any.
+/// whatever the spp). Measured in this scene (full run, 16 spp, MIS on; docs/report.md):
+/// in the penumbra `area-basu-owen` beats pbrt-v4 (1.05x to 1.57x) where the warped
+/// spherical Basu–Owen form loses (0.54x to 0.90x); on a surface whose tangent plane
+/// cuts the light (the box) `pbrt-v4-basu-owen` wins against the pbrt-style tables
+/// (1.02x to 1.23x) but not against fresh nets; on the fully lit ground pbrt-v4's
+/// cosine warp is as good as any. Fitted on this scene.
 pub fn choose(f: &Features, baseline: usize) -> usize {
     let partly_visible = f.blocked > 0 && f.blocked < f.seen;
     if partly_visible {
