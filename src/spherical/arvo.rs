@@ -15,11 +15,6 @@ fn rotate(p: V3, t: V3, theta: f64) -> V3 {
     add(p, add(scale(p, -2.0 * s * s), scale(t, libm::sin(theta))))
 }
 
-/// A sample coordinate clamped into `[0, 1)`, NaN to 0, as `f64`.
-fn clamp_unit(u: f32) -> f64 {
-    f64::from(clamp_unit_f32(u))
-}
-
 /// The largest `f64` below one.
 const F64_BELOW_ONE: f64 = 1.0 - f64::EPSILON / 2.0;
 
@@ -51,7 +46,14 @@ impl SphericalTriangle {
     /// bound stated there.
     #[must_use]
     pub fn sample(&self, u: [f32; 2]) -> [f32; 3] {
-        narrow(self.sample_f64(u.map(clamp_unit)))
+        let u = u.map(clamp_unit_f32);
+        match self.fast {
+            Some(f) => match f.sample(u) {
+                Some(w) => w,
+                None => narrow(Self::precise(self.vertices).sample_f64(u.map(f64::from))),
+            },
+            None => narrow(self.sample_f64(u.map(f64::from))),
+        }
     }
 
     /// [`sample`](Self::sample) on a sample already in `[0, 1)²`, as a unit `f64`
@@ -118,6 +120,9 @@ impl SphericalTriangle {
 
     /// [`invert`](Self::invert) in `f64`, each coordinate in `[0, 1)`.
     pub(crate) fn invert_f64(&self, w: [f32; 3]) -> [f64; 2] {
+        if self.fast.is_some() {
+            return Self::precise(self.vertices).invert_f64(w);
+        }
         let Some(w) = normalize(widen(w)) else {
             return [0.0; 2];
         };

@@ -13,7 +13,16 @@ impl SphericalTriangle {
     pub fn sample_basu_owen(&self, u: u32) -> [f32; 3] {
         // All 32 bits of the square point: u/2^32 is exact in f64.
         let square = low_distortion::invert(basu_owen::sample(u));
-        narrow(self.sample_f64(square.map(|x| f64::from(x) / 4_294_967_296.0)))
+        // The fast path takes the top 24 bits (exact in f32, in [0, 1)).
+        let top = square.map(|x| (x >> 8) as f32 * (1.0 / 16_777_216.0));
+        let wide = || square.map(|x| f64::from(x) / 4_294_967_296.0);
+        match self.fast {
+            Some(f) => match f.sample(top) {
+                Some(w) => w,
+                None => narrow(Self::precise(self.vertices).sample_f64(wide())),
+            },
+            None => narrow(self.sample_f64(wide())),
+        }
     }
 
     /// The inverse of [`sample_basu_owen`](Self::sample_basu_owen): the `u32` sample

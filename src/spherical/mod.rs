@@ -1,5 +1,5 @@
 //! Spherical triangles: uniform (area-preserving) sampling of the directions a planar
-//! triangle subtends, its inverse, solid angle and density, in `f32` with `libm`; and a
+//! triangle subtends, its inverse, solid angle and density, with `libm`; and a
 //! low-discrepancy sampler driven by one `u32` that carries the Basu–Owen cells to the
 //! sphere.
 //!
@@ -38,6 +38,19 @@
 //!   follow the relabelled construction (the orientation, the density and the cells
 //!   are unchanged; [`vertices`](SphericalTriangle::vertices) keeps the caller's order).
 //!
+//! # The `f32` fast path
+//!
+//! A well-conditioned triangle ([`uses_f32_fast_path`](SphericalTriangle::uses_f32_fast_path):
+//! every chord at least `2^-9`, every side at most 120°, `|a·(b×c)|` at least `2^-6`
+//! times the longest chord squared, `2π - Ω ≥ 1`; each tested in `f32` with margins far
+//! above its rounding error) has `f32` unit vertices normalized in `f32` and samples by
+//! the same construction in `f32` (no `atan2`, `asin` or `cos` of an arc: one
+//! `sin`/`cos` pair, two square roots). Each result is checked against the three edge
+//! planes (normals from exact products) with tolerance `8·2^-24`; one that fails is
+//! recomputed in `f64`. Its bound is therefore [`FAST_PATH_BOUND`] (`18·2^-24`); the
+//! derivation is in `docs/spherical-accuracy.md`. Its solid angle is `2·atan2f` in
+//! `f32`; its inverse runs the `f64` inverse on a setup rebuilt from the vertices.
+//!
 //! # Fallbacks
 //!
 //! - **Tiny and degenerate triangles.** When every side is shorter than
@@ -74,6 +87,7 @@
 //!
 //! | construction | bound (rad) |
 //! |---|---|
+//! | Arvo's map in `f32` (fast path) | [`FAST_PATH_BOUND`] = `18·2^-24` |
 //! | Arvo's map | `2^-24 + 2^-46·(1/s + 2π/δ)` |
 //! | hemisphere fallback | `2^-24 + 2^-46 + 2δ` |
 //! | planar fallback | `2^-24 + 2^-46` |
@@ -164,6 +178,7 @@
 
 mod arvo;
 mod basu_owen;
+mod fast;
 mod hemisphere;
 mod orientation;
 mod vector;
@@ -192,6 +207,12 @@ pub const ANTIPODAL_MAX_CHORD: f64 = 1.0 / 1_073_741_824.0;
 /// A side whose unit end points add up to less than this (a side longer than about
 /// 165.6°) is made the side `ac` of Arvo's construction (module docs).
 const NEAR_ANTIPODAL_CHORD: f64 = 0.25;
+
+/// How far outside the triangle (radians) a sample of the `f32` fast path can be:
+/// `18·2^-24 ≈ 1.07·10^-6` (the check's tolerance `8·2^-24`, its own rounding
+/// `3·2^-24` and the error of its edge normals `6.6·2^-24`; derivation in
+/// `docs/spherical-accuracy.md`). See [`SphericalTriangle::uses_f32_fast_path`].
+pub const FAST_PATH_BOUND: f64 = 18.0 / 16_777_216.0;
 
 /// The largest `f32` below `2π` (the `f32` nearest `2π`, `TAU`, is above it).
 const TWO_PI_BELOW: f32 = core::f32::consts::TAU.next_down();
@@ -265,6 +286,8 @@ pub struct SphericalTriangle {
     orientation: f64,
     normal: V3,
     method: Method,
+    /// The `f32` fast path's setup, for well-conditioned triangles.
+    fast: Option<fast::Fast>,
 }
 
 /// The solid angle of the spherical triangle spanned by `a`, `b`, `c` (any non-zero
@@ -290,13 +313,53 @@ impl SphericalTriangle {
         if !a.iter().chain(&b).chain(&c).all(|x| x.is_finite()) {
             return Err(SphericalTriangleError::NonFinite);
         }
+        if vertices.iter().any(|v| v.iter().all(|&x| x == 0.0)) {
+            return Err(SphericalTriangleError::ZeroLength);
+        }
+        // The fast path: f32 unit vertices, and the selection rule on them.
+        let quick = vertices.map(fast::unit_any);
+        if let Some(f) = fast::Fast::new(quick) {
+            return Ok(Self::fast(quick, f));
+        }
         // In f64 no f32 input overflows or underflows when squared.
         let unit = |v| {
             normalize(widen(v))
                 .map(narrow)
                 .ok_or(SphericalTriangleError::ZeroLength)
         };
-        let vertices = [unit(a)?, unit(b)?, unit(c)?];
+        Ok(Self::precise([unit(a)?, unit(b)?, unit(c)?]))
+    }
+
+    /// A fast-path triangle: the `f32` setup, and of the `f64` fields only what the
+    /// accessors read (`area`, `deficit`, `orientation`, `method`); the others are
+    /// built by [`precise`](Self::precise) when needed (the inverse, and a sample the
+    /// fast path's check rejects).
+    fn fast(vertices: [[f32; 3]; 3], f: fast::Fast) -> Self {
+        let (area, deficit, orientation) = f.area_deficit_orientation();
+        Self {
+            vertices,
+            a: [0.0; 3],
+            b: [0.0; 3],
+            c: [0.0; 3],
+            area,
+            deficit,
+            alpha: 0.0,
+            one_plus_ab: 0.0,
+            sin_ab: 0.0,
+            side_ac: 0.0,
+            sin_ac: 0.0,
+            cos_ac: 0.0,
+            t_ac: [0.0; 3],
+            det: 0.0,
+            orientation,
+            normal: [0.0; 3],
+            method: Method::Arvo,
+            fast: Some(f),
+        }
+    }
+
+    /// The `f64` setup of the triangle with these unit `f32` vertices (no fast path).
+    pub(crate) fn precise(vertices: [[f32; 3]; 3]) -> Self {
         // Unit to f64 precision, for the antipode test (|v + w| = 2·cos(|vw|/2)).
         let hat = vertices.map(|v| normalize(widen(v)).unwrap_or([0.0; 3]));
         let chord = |i: usize, j: usize| length(vector::add(hat[i], hat[j]));
@@ -370,7 +433,7 @@ impl SphericalTriangle {
         } else {
             Method::Arvo
         };
-        Ok(Self {
+        Self {
             vertices,
             a,
             b,
@@ -388,7 +451,8 @@ impl SphericalTriangle {
             orientation: sign,
             normal,
             method,
-        })
+            fast: None,
+        }
     }
 
     /// The unit vertices `[a, b, c]`.
@@ -397,8 +461,8 @@ impl SphericalTriangle {
         self.vertices
     }
 
-    /// The solid angle (steradians, Van Oosterom–Strackee, computed in `f64`), rounded
-    /// to `f32` and kept in `[0, 2π)`.
+    /// The solid angle (steradians, Van Oosterom–Strackee, computed in `f64`, or in
+    /// `f32` on the fast path), rounded to `f32` and kept in `[0, 2π)`.
     #[must_use]
     #[allow(clippy::cast_possible_truncation)] // rounding to f32 is the point
     pub fn solid_angle(&self) -> f32 {
@@ -428,6 +492,14 @@ impl SphericalTriangle {
     #[must_use]
     pub const fn is_degenerate(&self) -> bool {
         self.orientation == 0.0 || matches!(self.method, Method::Antipodal(..))
+    }
+
+    /// Whether [`sample`](Self::sample) and [`sample_basu_owen`](Self::sample_basu_owen)
+    /// run Arvo's map in `f32` (a well-conditioned triangle, see the [module
+    /// docs](self)); their samples are then within [`FAST_PATH_BOUND`] of the triangle.
+    #[must_use]
+    pub const fn uses_f32_fast_path(&self) -> bool {
+        self.fast.is_some()
     }
 
     /// Whether [`sample`](Self::sample) samples the hemisphere the triangle fills

@@ -2,7 +2,7 @@
 
 use super::slices;
 use trisample::spherical::{
-    ANTIPODAL_MAX_CHORD, SphericalTriangle, SphericalTriangleError, solid_angle,
+    ANTIPODAL_MAX_CHORD, FAST_PATH_BOUND, SphericalTriangle, SphericalTriangleError, solid_angle,
 };
 
 /// An `f64` 3-vector (the helpers below are shared with `tests/golden.rs`).
@@ -109,7 +109,9 @@ pub fn degenerate(t: &SphericalTriangle, sign: i32) -> bool {
 /// Ω`, every sample lies within
 /// - `2^-24 + 2^-46·(1/s + 2π/δ)` rad of the triangle for Arvo's map,
 /// - `2^-24 + 2^-46 + 2δ` for the hemisphere fallback,
-/// - `2^-24 + 2^-46` for the planar fallback.
+/// - `2^-24 + 2^-46` for the planar fallback,
+/// - `FAST_PATH_BOUND` (`18·2^-24`) for the `f32` fast path (whose rejected results
+///   come from Arvo's map in `f64`, within its smaller bound, checked here too).
 pub fn containment_bound(t: &SphericalTriangle) -> f64 {
     let td = t.vertices().map(|p| unit(d(p)));
     let s = [(0, 1), (1, 2), (2, 0)].iter().fold(1.0f64, |m, &(i, j)| {
@@ -120,7 +122,11 @@ pub fn containment_bound(t: &SphericalTriangle) -> f64 {
     let denom = 1.0 + dot(td[0], td[1]) + dot(td[1], td[2]) + dot(td[2], td[0]);
     let deficit = 2.0 * det.atan2(-denom);
     let (round, f64_error) = (2f64.powi(-24), 2f64.powi(-46));
-    if t.uses_planar_fallback() {
+    if t.uses_f32_fast_path() {
+        let arvo = round + f64_error * (1.0 / s + core::f64::consts::TAU / deficit);
+        assert!(arvo <= FAST_PATH_BOUND, "fast path, f64 bound {arvo:e}");
+        FAST_PATH_BOUND
+    } else if t.uses_planar_fallback() {
         round + f64_error
     } else if t.uses_hemisphere_fallback() {
         round + f64_error + 2.0 * deficit

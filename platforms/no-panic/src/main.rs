@@ -425,6 +425,7 @@ fn exercise() {
             t.uses_hemisphere_fallback(),
             t.is_degenerate(),
             t.hemisphere_deficit(),
+            t.uses_f32_fast_path(),
         ));
         keep(t.sample(any([0.0; 2])));
         keep(t.invert(any([0.0; 3])));
