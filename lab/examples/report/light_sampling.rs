@@ -28,15 +28,14 @@ use crate::images;
 use crate::progress;
 use crate::render::{self, Hit, Scene};
 use crate::seed_conditions::{
-    self, BASELINES, DIM_BSDF, DIM_LIGHT, DIM_PIXEL, MIS, REGIONS, SETS, cosine_direction,
-    hit_triangle, region_slot, unit,
+    self, BASELINES, MIS, PixelSamples, REGIONS, SETS, cosine_direction, hit_triangle, region_slot,
+    unit,
 };
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
-use trisample::generators::Generator as _;
 use trisample::generators::pmj::{self, Variant};
-use trisample::generators::pmj02bn_sampler::{Pmj02BnSampler, permutation_element};
+use trisample::generators::pmj02bn_sampler::Pmj02BnSampler;
 use trisample::generators::random::hash32_pair;
 use trisample::light_sampling::{LightSample, Strategy, TriangleLightSampler};
 use trisample::spherical::SphericalTriangle;
@@ -339,10 +338,7 @@ pub fn run(cfg: &Config, seed: &seed_conditions::Results, out: &Path) -> std::io
                 .collect(),
         };
         let shift = hash32_pair(rep as u32, 0x5eed);
-        let mut dims = [vec![[0u32; 2]; n], vec![[0u32; 2]; n], vec![[0u32; 2]; n]];
-        let mut one = vec![0u32; n];
-        let mut scratch = vec![0u32; pmj::scratch_words(n, Variant::Pmj02Bn)];
-        let mut net = vec![[0u32; 2]; n];
+        let mut pixel_samples = PixelSamples::new(n);
         let mut est = vec![[[0.0f64; 7]; 2]; nl];
         let mut choice: Vec<Option<usize>> = vec![None; nl];
         for i in 0..w * h {
@@ -352,31 +348,8 @@ pub fn run(cfg: &Config, seed: &seed_conditions::Results, out: &Path) -> std::io
                 (py as u32).wrapping_add(shift >> 16),
             ];
             // The samples of seed_conditions, dimension by dimension (the same code).
-            for (d, (buf, dim)) in dims
-                .iter_mut()
-                .zip([DIM_PIXEL, DIM_LIGHT, DIM_BSDF])
-                .enumerate()
-            {
-                if baseline == 0 {
-                    sampler
-                        .pixel_2d(pixel, dim)
-                        .take(n)
-                        .fill(buf)
-                        .expect("spp <= table length");
-                } else {
-                    let seed = hash32_pair(hash32_pair(i as u32, (rep * 64 + si) as u32), d as u32);
-                    pmj::points_into(&mut net, &mut scratch, Variant::Pmj02Bn, seed)
-                        .expect("power-of-two spp");
-                    let order = hash32_pair(seed, 0x5eed);
-                    for (k, b) in buf.iter_mut().enumerate() {
-                        *b = net[permutation_element(k as u32, n as u32, order) as usize];
-                    }
-                }
-            }
-            sampler
-                .pixel_1d(pixel, DIM_LIGHT, n as u32)
-                .fill(&mut one)
-                .expect("n samples");
+            pixel_samples.draw(&sampler, baseline, (i, pixel), (rep, si));
+            let (dims, one) = (&pixel_samples.dims, &pixel_samples.one);
             est.iter_mut().for_each(|e| *e = [[0.0; 7]; 2]);
             choice.iter_mut().for_each(|c| *c = None);
             for k in 0..n {

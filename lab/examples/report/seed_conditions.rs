@@ -407,10 +407,7 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
                 .collect(),
         };
         let shift = hash32_pair(rep as u32, 0x5eed);
-        let mut dims = [vec![[0u32; 2]; n], vec![[0u32; 2]; n], vec![[0u32; 2]; n]];
-        let mut one = vec![0u32; n];
-        let mut scratch = vec![0u32; pmj::scratch_words(n, Variant::Pmj02Bn)];
-        let mut net = vec![[0u32; 2]; n];
+        let mut pixel_samples = PixelSamples::new(n);
         // Per pixel: est[light][mis][method] and the hybrid's choice per light.
         let mut est = vec![[[0.0f64; 3]; 2]; nl];
         let mut choices: Vec<Option<Choice>> = vec![None; nl];
@@ -420,37 +417,8 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
                 (px as u32).wrapping_add(shift & 0xffff),
                 (py as u32).wrapping_add(shift >> 16),
             ];
-            for (d, (buf, dim)) in dims
-                .iter_mut()
-                .zip([DIM_PIXEL, DIM_LIGHT, DIM_BSDF])
-                .enumerate()
-            {
-                if baseline == 0 {
-                    sampler
-                        .pixel_2d(pixel, dim)
-                        .take(n)
-                        .fill(buf)
-                        .expect("spp <= table length");
-                } else {
-                    // The crate's u32 seed (0.2): the pixel, repetition, sample set
-                    // and dimension hashed together (was a 64-bit concatenation).
-                    let seed = hash32_pair(hash32_pair(i as u32, (rep * 64 + si) as u32), d as u32);
-                    pmj::points_into(&mut net, &mut scratch, Variant::Pmj02Bn, seed)
-                        .expect("power-of-two spp");
-                    // Point k of two independently randomized nets still share structure
-                    // (their strata follow k's bits), which correlates the pixel position
-                    // with the light sample; a per-pixel, per-dimension shuffle of the
-                    // order keeps each set and removes that.
-                    let order = hash32_pair(seed, 0x5eed);
-                    for (k, b) in buf.iter_mut().enumerate() {
-                        *b = net[permutation_element(k as u32, n as u32, order) as usize];
-                    }
-                }
-            }
-            sampler
-                .pixel_1d(pixel, DIM_LIGHT, n as u32)
-                .fill(&mut one)
-                .expect("n samples");
+            pixel_samples.draw(&sampler, baseline, (i, pixel), (rep, si));
+            let (dims, one) = (&pixel_samples.dims, &pixel_samples.one);
             est.iter_mut().for_each(|e| *e = [[0.0; 3]; 2]);
             // The hybrid's choice per pixel and light, made at the first sample's
             // shading point: switching inside a pixel would split both stratified sets
@@ -610,4 +578,70 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
         }
     }
     Ok(res)
+}
+
+/// The per-pixel samples both experiments draw (here and in `light_sampling.rs`): the
+/// camera, light and BSDF dimensions' 2-D points (`dims`) and the light's 1-D points
+/// (`one`), from the pbrt-style sampler (baseline 0) or from fresh pmj02bn nets
+/// (baseline 1), with the buffers reused from pixel to pixel.
+pub struct PixelSamples {
+    pub dims: [Vec<[u32; 2]>; 3],
+    pub one: Vec<u32>,
+    scratch: Vec<u32>,
+    net: Vec<[u32; 2]>,
+}
+
+impl PixelSamples {
+    pub fn new(n: usize) -> Self {
+        Self {
+            dims: [vec![[0u32; 2]; n], vec![[0u32; 2]; n], vec![[0u32; 2]; n]],
+            one: vec![0u32; n],
+            scratch: vec![0u32; pmj::scratch_words(n, Variant::Pmj02Bn)],
+            net: vec![[0u32; 2]; n],
+        }
+    }
+
+    /// Pixel `i` (at `pixel`, after the repetition's shift) of repetition `rep` and
+    /// sample set `si`.
+    pub fn draw(
+        &mut self,
+        sampler: &Pmj02BnSampler,
+        baseline: usize,
+        (i, pixel): (usize, [u32; 2]),
+        (rep, si): (usize, usize),
+    ) {
+        let n = self.one.len();
+        for (d, (buf, dim)) in self
+            .dims
+            .iter_mut()
+            .zip([DIM_PIXEL, DIM_LIGHT, DIM_BSDF])
+            .enumerate()
+        {
+            if baseline == 0 {
+                sampler
+                    .pixel_2d(pixel, dim)
+                    .take(n)
+                    .fill(buf)
+                    .expect("spp <= table length");
+            } else {
+                // The crate's u32 seed (0.2): the pixel, repetition, sample set
+                // and dimension hashed together (was a 64-bit concatenation).
+                let seed = hash32_pair(hash32_pair(i as u32, (rep * 64 + si) as u32), d as u32);
+                pmj::points_into(&mut self.net, &mut self.scratch, Variant::Pmj02Bn, seed)
+                    .expect("power-of-two spp");
+                // Point k of two independently randomized nets still share structure
+                // (their strata follow k's bits), which correlates the pixel position
+                // with the light sample; a per-pixel, per-dimension shuffle of the
+                // order keeps each set and removes that.
+                let order = hash32_pair(seed, 0x5eed);
+                for (k, b) in buf.iter_mut().enumerate() {
+                    *b = self.net[permutation_element(k as u32, n as u32, order) as usize];
+                }
+            }
+        }
+        sampler
+            .pixel_1d(pixel, DIM_LIGHT, n as u32)
+            .fill(&mut self.one)
+            .expect("n samples");
+    }
 }
