@@ -18,6 +18,20 @@ pub fn write_png(
     encode_png(path, w, h, png::ColorType::Grayscale, &data)
 }
 
+/// A method's render as `{stem}.png` and its signed error against `reference` as
+/// `{stem}_error.png` (both experiments' image switchers show the pair).
+pub fn write_render_and_error(
+    dir: &Path,
+    stem: &str,
+    (w, h): (usize, usize),
+    (img, reference): (&[f64], &[f64]),
+    (exposure, scale): (f64, f64),
+) -> std::io::Result<()> {
+    write_png(&dir.join(format!("{stem}.png")), w, h, img, exposure)?;
+    let err: Vec<f64> = img.iter().zip(reference).map(|(a, b)| a - b).collect();
+    write_signed_png(&dir.join(format!("{stem}_error.png")), w, h, &err, scale)
+}
+
 /// Signed values to RGB: blue below zero, white at zero, red above, saturating at
 /// `±scale`.
 pub fn write_signed_png(

@@ -323,19 +323,7 @@ pub fn run(cfg: &Config, seed: &seed_conditions::Results, out: &Path) -> std::io
             signed: vec![[[0.0; 7]; 2]; nl],
             chose: vec![[0; PURE]; nl],
             area_gate: vec![[0; 2]; nl],
-            images: (0..nl)
-                .map(|_| {
-                    std::array::from_fn(|_| {
-                        std::array::from_fn(|_| {
-                            if keep_images {
-                                vec![0.0; w * h]
-                            } else {
-                                Vec::new()
-                            }
-                        })
-                    })
-                })
-                .collect(),
+            images: seed_conditions::image_buffers(nl, keep_images, w * h),
         };
         let shift = hash32_pair(rep as u32, 0x5eed);
         let mut pixel_samples = PixelSamples::new(n);
@@ -573,15 +561,12 @@ fn write_images(
                     "ls_{light}_{}_mis-{}_{}",
                     BASELINES[baseline], MIS[mis], METHODS[m]
                 );
-                let img = &job_images[li][mis][m];
-                images::write_png(&out.join(format!("{stem}.png")), w, h, img, ex)?;
-                let err: Vec<f64> = img.iter().zip(&reference).map(|(a, b)| a - b).collect();
-                images::write_signed_png(
-                    &out.join(format!("{stem}_error.png")),
-                    w,
-                    h,
-                    &err,
-                    scale,
+                images::write_render_and_error(
+                    out,
+                    &stem,
+                    (w, h),
+                    (&job_images[li][mis][m], &reference),
+                    (ex, scale),
                 )?;
             }
         }

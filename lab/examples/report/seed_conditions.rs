@@ -392,19 +392,7 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
             se: vec![[[[0.0; 4]; 3]; 2]; nl],
             chose_bo: vec![[[0; 2]; 4]; nl],
             signed: vec![[0.0; 2]; nl],
-            images: (0..nl)
-                .map(|_| {
-                    std::array::from_fn(|_| {
-                        std::array::from_fn(|_| {
-                            if keep_images {
-                                vec![0.0; w * h]
-                            } else {
-                                Vec::new()
-                            }
-                        })
-                    })
-                })
-                .collect(),
+            images: image_buffers(nl, keep_images, w * h),
         };
         let shift = hash32_pair(rep as u32, 0x5eed);
         let mut pixel_samples = PixelSamples::new(n);
@@ -644,4 +632,17 @@ impl PixelSamples {
             .fill(&mut self.one)
             .expect("n samples");
     }
+}
+
+/// Per light, MIS off/on and method: a `pixels`-long image to accumulate into when this
+/// job keeps images (the first repetition at the image spp), else an empty one.
+pub fn image_buffers<const M: usize>(
+    lights: usize,
+    keep: bool,
+    pixels: usize,
+) -> Vec<[[Vec<f64>; M]; 2]> {
+    let buffer = || if keep { vec![0.0; pixels] } else { Vec::new() };
+    (0..lights)
+        .map(|_| std::array::from_fn(|_| std::array::from_fn(|_| buffer())))
+        .collect()
 }

@@ -52,15 +52,12 @@ pub fn write_images(
                     "seed_{light}_{}_mis-{}_{}",
                     BASELINES[baseline], MIS[mis], METHODS[m]
                 );
-                let img = &job_images[li][mis][m];
-                images::write_png(&out.join(format!("{stem}.png")), w, h, img, ex)?;
-                let err: Vec<f64> = img.iter().zip(&reference).map(|(a, b)| a - b).collect();
-                images::write_signed_png(
-                    &out.join(format!("{stem}_error.png")),
-                    w,
-                    h,
-                    &err,
-                    scale,
+                images::write_render_and_error(
+                    out,
+                    &stem,
+                    (w, h),
+                    (&job_images[li][mis][m], &reference),
+                    (ex, scale),
                 )?;
             }
         }
