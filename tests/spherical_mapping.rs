@@ -123,12 +123,36 @@ fn triangles() -> Vec<[[f32; 3]; 3]> {
     v
 }
 
+/// Each triangle through both constructors: `new` (the `f32` fast path where it
+/// applies) and `new_precise` (the `f64` path always); the checks below hold for both.
+fn both_constructors(
+    triangles: impl IntoIterator<Item = [[f32; 3]; 3]>,
+) -> Vec<([[f32; 3]; 3], SphericalTriangle)> {
+    let mut fast = 0;
+    let built: Vec<_> = triangles
+        .into_iter()
+        .flat_map(|t| {
+            let tri = SphericalTriangle::new(t).unwrap();
+            let precise = SphericalTriangle::new_precise(t).unwrap();
+            assert!(!precise.uses_f32_fast_path(), "{t:?}");
+            if tri.uses_f32_fast_path() {
+                fast += 1;
+            } else {
+                // Off the fast path the two constructors build the same triangle.
+                assert_eq!(tri, precise, "{t:?}");
+            }
+            [(t, tri), (t, precise)]
+        })
+        .collect();
+    assert!(fast > 0, "no triangle took the fast path");
+    built
+}
+
 #[test]
 fn samples_are_unit_directions_inside_the_triangle() {
     let mut rng = Pcg32::from_seed(32);
     let mut worst = (0.0f64, [[0.0f32; 3]; 3]);
-    for t in triangles() {
-        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
+    for (t, tri) in both_constructors(triangles()) {
         let td = unit_vertices(&tri);
         for _ in 0..5_000 {
             let u = [rng.next_u32(), rng.next_u32()].map(|x| (x >> 8) as f32 / 16_777_216.0);
@@ -188,8 +212,7 @@ fn forward_map_agrees_with_an_f64_inverse_of_arvo() {
     // The f32 direction itself is only known to ~6e-8 rad: moving it that far across
     // a triangle of solid angle Ω changes u by up to ~π·6e-8/Ω, hence the tolerance.
     let (mut e0, mut e1) = (0.0f64, 0.0f64);
-    for t in triangles() {
-        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
+    for (t, tri) in both_constructors(triangles()) {
         if tri.uses_planar_fallback() {
             continue;
         }
@@ -343,8 +366,7 @@ fn solid_angle_matches_f64_and_known_values() {
     // Scaling the vertices changes nothing.
     let s = solid_angle([3e30, 0.0, 0.0], [0.0, 1e-30, 0.0], [0.0, 0.0, 7.0]).unwrap();
     assert_eq!(s, octant);
-    for t in triangles() {
-        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
+    for (t, tri) in both_constructors(triangles()) {
         let td = unit_vertices(&tri);
         let r = area64(td[0], td[1], td[2]);
         let got = f64::from(tri.solid_angle());
@@ -430,8 +452,7 @@ fn round_trip_within_tolerance() {
     // size (see forward_map_agrees_with_an_f64_inverse_of_arvo), so it is bounded for
     // triangles of solid angle in [0.1, 6].
     let mut rng = Pcg32::from_seed(36);
-    for t in triangles() {
-        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
+    for (t, tri) in both_constructors(triangles()) {
         let td = unit_vertices(&tri);
         for _ in 0..2_000 {
             let u = [rng.next_u32(), rng.next_u32()].map(|x| (x >> 8) as f32 / 16_777_216.0);
@@ -467,8 +488,7 @@ fn van_der_corput(i: u32) -> u32 {
 
 #[test]
 fn basu_owen_sampler_puts_one_point_per_equal_area_cell() {
-    for t in triangles().into_iter().step_by(7) {
-        let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
+    for (t, tri) in both_constructors(triangles().into_iter().step_by(7)) {
         // Cells narrower than ~30 f32 units cannot be told apart after rounding.
         let kmax = (1..=5u32)
             .take_while(|&k| f64::from(tri.solid_angle()).sqrt() / f64::from(1u32 << k) > 2e-6)

@@ -342,4 +342,39 @@ mod tests {
         assert!(rejected * 1000 <= accepted, "{rejected} rejected");
         assert!(worst < 1.5e-6, "{worst:e}");
     }
+
+    /// `new_precise` never takes the fast path, keeps `new`'s errors, and is `new`
+    /// wherever `new` does not take it; on a fast-path triangle its samples are the
+    /// `f64` path's from `f64`-normalized vertices.
+    #[test]
+    fn new_precise_is_the_f64_path() {
+        use super::super::SphericalTriangleError::{NonFinite, ZeroLength};
+        let octant = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let generic = [[0.2, 0.3, 0.9], [0.8, -0.1, 0.4], [-0.3, 0.7, 0.5]];
+        let tiny = [[1.0, 0.0, 0.0], [1.0, 1e-4, 0.0], [1.0, 0.0, 1e-4]];
+        for v in [octant, generic, tiny] {
+            let t = SphericalTriangle::new(v).unwrap();
+            let p = SphericalTriangle::new_precise(v).unwrap();
+            assert!(!p.uses_f32_fast_path() && p.fast.is_none());
+            if t.uses_f32_fast_path() {
+                let reference = SphericalTriangle::precise(p.vertices);
+                assert_eq!(p, reference);
+                for u in [[0.5, 0.5], [0.25, 0.75], [0.0, 0.0]] {
+                    let want = reference.sample_f64(u.map(f64::from));
+                    let got = p.sample(u);
+                    let d = sub(widen(got), want);
+                    assert!(libm::sqrt(dot(d, d)) < 1e-7, "{v:?} {u:?}");
+                }
+            } else {
+                assert_eq!(t, p);
+            }
+        }
+        assert!(SphericalTriangle::new(octant).unwrap().uses_f32_fast_path());
+        let nan = [[f32::NAN, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let zero = [[0.0; 3], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        assert_eq!(SphericalTriangle::new_precise(nan), Err(NonFinite));
+        assert_eq!(SphericalTriangle::new_precise(zero), Err(ZeroLength));
+        assert_eq!(SphericalTriangle::new(nan), Err(NonFinite));
+        assert_eq!(SphericalTriangle::new(zero), Err(ZeroLength));
+    }
 }

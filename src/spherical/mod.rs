@@ -51,6 +51,11 @@
 //! derivation is in `docs/spherical-accuracy.md`. Its solid angle is `2·atan2f` in
 //! `f32`; its inverse runs the `f64` inverse on a setup rebuilt from the vertices.
 //!
+//! [`SphericalTriangle::new`] selects it; [`SphericalTriangle::new_precise`] never does
+//! (the `f64` path for every triangle, bit-identical on every target and to `new`
+//! before the fast path). The golden vectors record both: `spherical::*` lines through `new_precise`,
+//! `spherical::fast::*` lines through `new` for the triangles that take the fast path.
+//!
 //! # Fallbacks
 //!
 //! - **Tiny and degenerate triangles.** When every side is shorter than
@@ -300,33 +305,76 @@ pub fn solid_angle(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> Option<f32> {
         .map(|t| t.solid_angle())
 }
 
+/// The errors [`SphericalTriangle::new`] and [`SphericalTriangle::new_precise`] share.
+fn validate(vertices: [[f32; 3]; 3]) -> Result<(), SphericalTriangleError> {
+    if !vertices.iter().flatten().all(|x| x.is_finite()) {
+        return Err(SphericalTriangleError::NonFinite);
+    }
+    if vertices.iter().any(|v| v.iter().all(|&x| x == 0.0)) {
+        return Err(SphericalTriangleError::ZeroLength);
+    }
+    Ok(())
+}
+
 impl SphericalTriangle {
     /// The spherical triangle spanned by the directions `a`, `b`, `c` (normalized here,
     /// and rounded to `f32`: [`vertices`](Self::vertices) are the triangle sampled).
+    /// A well-conditioned triangle takes the [`f32` fast path](self#the-f32-fast-path)
+    /// (within [`FAST_PATH_BOUND`]); [`new_precise`](Self::new_precise) never does.
     ///
     /// # Errors
     /// [`SphericalTriangleError::NonFinite`] when a coordinate is NaN or infinite,
     /// [`SphericalTriangleError::ZeroLength`] when a vertex is zero. Degenerate
     /// (collinear, coincident, antipodal) triangles are accepted (module docs).
     pub fn new(vertices: [[f32; 3]; 3]) -> Result<Self, SphericalTriangleError> {
-        let [a, b, c] = vertices;
-        if !a.iter().chain(&b).chain(&c).all(|x| x.is_finite()) {
-            return Err(SphericalTriangleError::NonFinite);
-        }
-        if vertices.iter().any(|v| v.iter().all(|&x| x == 0.0)) {
-            return Err(SphericalTriangleError::ZeroLength);
-        }
+        validate(vertices)?;
         // The fast path: f32 unit vertices, and the selection rule on them.
         let quick = vertices.map(fast::unit_any);
         if let Some(f) = fast::Fast::new(quick) {
             return Ok(Self::fast(quick, f));
         }
-        // In f64 no f32 input overflows or underflows when squared.
+        Self::precise_checked(vertices)
+    }
+
+    /// The spherical triangle spanned by `a`, `b`, `c` on the `f64` path only, never
+    /// the [`f32` fast path](self#the-f32-fast-path):
+    /// [`uses_f32_fast_path`](Self::uses_f32_fast_path) is `false`, and every result of
+    /// [`sample`](Self::sample), [`invert`](Self::invert),
+    /// [`sample_basu_owen`](Self::sample_basu_owen), [`solid_angle`](Self::solid_angle)
+    /// and [`pdf`](Self::pdf) is computed in `f64` and rounded to `f32` once, within
+    /// the `f64` constructions' [containment
+    /// bound](self#accuracy-how-far-outside-a-sample-can-be) (`2^-24 + 2^-46·(1/s +
+    /// 2π/δ)` for Arvo's map, about `6·10^-8` rad for an ordinary triangle, where the
+    /// fast path's is [`FAST_PATH_BOUND`], `1.07·10^-6`). Its vertices are normalized
+    /// in `f64`, and its outputs are bit-identical on every target and equal to those
+    /// `new` gave before the fast path (issue 24); the golden vectors' `spherical::*`
+    /// lines are computed through it.
+    ///
+    /// Prefer it when results must match the `f64` path or another build bit for bit
+    /// (golden files, lock-step simulations, caches keyed by sample), or when the
+    /// tighter bound matters more than speed. [`new`](Self::new) is faster where `f64`
+    /// is slow (on a Cortex-M4F, `new` 3,170 instructions against 44,204 and `sample`
+    /// 339 against 28,244; `docs/spherical-accuracy.md`); for a triangle the fast path
+    /// rejects, the two constructors give the same triangle.
+    ///
+    /// # Errors
+    /// As [`new`](Self::new): [`SphericalTriangleError::NonFinite`] when a coordinate
+    /// is NaN or infinite, [`SphericalTriangleError::ZeroLength`] when a vertex is zero.
+    pub fn new_precise(vertices: [[f32; 3]; 3]) -> Result<Self, SphericalTriangleError> {
+        validate(vertices)?;
+        Self::precise_checked(vertices)
+    }
+
+    /// The `f64` path from validated vertices: normalized in `f64` (no `f32` input
+    /// overflows or underflows when squared there), rounded to `f32`, then
+    /// [`precise`](Self::precise).
+    fn precise_checked(vertices: [[f32; 3]; 3]) -> Result<Self, SphericalTriangleError> {
         let unit = |v| {
             normalize(widen(v))
                 .map(narrow)
                 .ok_or(SphericalTriangleError::ZeroLength)
         };
+        let [a, b, c] = vertices;
         Ok(Self::precise([unit(a)?, unit(b)?, unit(c)?]))
     }
 

@@ -182,9 +182,37 @@ pub fn grid_scan(t: &SphericalTriangle, k: u32) -> f64 {
 /// [`containment_bound`] (checked on the given samples and on a [`grid_scan`]), inverses
 /// in `[0, 1)²`, a finite non-negative density (`1/Ω` for Arvo's map and the
 /// hemisphere fallback, at most `f32::MAX`).
+///
+/// Both constructors: `new` and `new_precise` (never the fast path; the same triangle
+/// as `new` wherever `new` does not take it), each through every check above.
 pub fn triangle(v: [[u32; 3]; 3], u: [u32; 2], s: u32, w: [u32; 3]) {
+    let vertices = v.map(|p| p.map(f32::from_bits));
+    let fast = SphericalTriangle::new(vertices);
+    let precise = SphericalTriangle::new_precise(vertices);
+    assert_eq!(
+        fast.err(),
+        precise.err(),
+        "the constructors' errors for {vertices:?}"
+    );
+    if let (Ok(f), Ok(p)) = (fast, precise) {
+        assert!(!p.uses_f32_fast_path(), "new_precise: {vertices:?}");
+        if !f.uses_f32_fast_path() {
+            assert_eq!(f, p, "off the fast path, new is new_precise: {vertices:?}");
+        }
+    }
+    triangle_from(v, u, s, w, fast, true);
+    triangle_from(v, u, s, w, precise, false);
+}
+
+fn triangle_from(
+    v: [[u32; 3]; 3],
+    u: [u32; 2],
+    s: u32,
+    w: [u32; 3],
+    result: Result<SphericalTriangle, SphericalTriangleError>,
+    built_by_new: bool,
+) {
     let [a, b, c] = v.map(|p| p.map(f32::from_bits));
-    let result = SphericalTriangle::new([a, b, c]);
     let finite = [a, b, c].iter().flatten().all(|x| x.is_finite());
     let zero = [a, b, c].iter().any(|p| p.iter().all(|&x| x == 0.0));
     let t = match result {
@@ -203,7 +231,10 @@ pub fn triangle(v: [[u32; 3]; 3], u: [u32; 2], s: u32, w: [u32; 3]) {
         (0.0..2.0 * core::f32::consts::PI).contains(&omega),
         "Ω = {omega}"
     );
-    assert_eq!(solid_angle(a, b, c), Some(omega));
+    if built_by_new {
+        // `solid_angle` is `new(..).solid_angle()`.
+        assert_eq!(solid_angle(a, b, c), Some(omega));
+    }
     let td = vertices.map(|p| unit(d(p)));
     let sign = f64::from(exact_orientation(vertices));
     let bound = containment_bound(&t);

@@ -419,7 +419,13 @@ fn exercise() {
     // Spherical triangles from any directions.
     let v = any([[0.0f32; 3]; 3]);
     keep(solid_angle(v[0], v[1], v[2]));
-    if let Ok(t) = SphericalTriangle::new([v[0], v[1], v[2]]) {
+    for t in [
+        SphericalTriangle::new([v[0], v[1], v[2]]),
+        SphericalTriangle::new_precise([v[0], v[1], v[2]]),
+    ]
+    .into_iter()
+    .flatten()
+    {
         keep((t.vertices(), t.solid_angle(), t.uses_planar_fallback()));
         keep((
             t.uses_hemisphere_fallback(),
@@ -483,6 +489,9 @@ fn exercise() {
         display(e);
     }
     if let Err(e) = SphericalTriangle::new([v[0], v[1], v[2]]) {
+        display(e);
+    }
+    if let Err(e) = SphericalTriangle::new_precise([v[0], v[1], v[2]]) {
         display(e);
     }
     if let Err(e) = pmj::points_into(
