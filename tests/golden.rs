@@ -155,12 +155,37 @@ fn heitz_plain(u0: u32, u1: u32) -> [u32; 3] {
 use invariants::spherical::{D3, cross, dot, unit};
 
 /// The record's triangle: its unit vertices (the library's `f32` ones, renormalized in
-/// `f64`) and the library's triangle (for its documented fallbacks and bound).
-fn spherical_reference(input: &[u32]) -> ([D3; 3], trisample::spherical::SphericalTriangle) {
+/// `f64`) and the library's triangle (for its documented fallbacks and bound), built by
+/// `new_precise` for the `spherical::` lines and by `new` for the `spherical::fast::`
+/// ones (which must be on the fast path; the others never are).
+fn spherical_reference(
+    input: &[u32],
+    fast: bool,
+) -> ([D3; 3], trisample::spherical::SphericalTriangle) {
+    use trisample::spherical::SphericalTriangle;
     let v: [[f32; 3]; 3] =
         std::array::from_fn(|k| std::array::from_fn(|i| f32::from_bits(input[3 * k + i])));
-    let tri = trisample::spherical::SphericalTriangle::new([v[0], v[1], v[2]]).expect("valid");
+    let tri = if fast {
+        SphericalTriangle::new(v)
+    } else {
+        SphericalTriangle::new_precise(v)
+    }
+    .expect("valid");
+    assert_eq!(tri.uses_f32_fast_path(), fast, "{v:?}");
     (tri.vertices().map(|p| unit(p.map(f64::from))), tri)
+}
+
+/// A `spherical::fast::` line's family without `fast::` (the `f64` line it shadows).
+fn without_fast(name: &str) -> Option<String> {
+    name.strip_prefix("spherical::fast::")
+        .map(|rest| format!("spherical::{rest}"))
+}
+
+fn f32_words(words: &[u32]) -> Vec<f64> {
+    words
+        .iter()
+        .map(|&x| f64::from(f32::from_bits(x)))
+        .collect()
 }
 
 /// Van Oosterom–Strackee in f64, `2·atan2(|a·(b×c)|, 1 + a·b + b·c + c·a)`.
@@ -213,9 +238,34 @@ fn every_golden_line_agrees_with_an_independent_reference() {
     let text = generate();
     let mut families = std::collections::BTreeMap::<&str, usize>::new();
     let mut mesh_tables = std::collections::BTreeMap::<&str, Vec<u64>>::new();
+    // The f64 path's spherical outputs, by family and input (invert lines by family,
+    // vertices and position, since their inputs are the sampled directions), for the
+    // fast path's lines of the same triangle.
+    let mut precise = std::collections::BTreeMap::<(String, Vec<u32>), Vec<u32>>::new();
+    let mut inverts = std::collections::BTreeMap::<(String, Vec<u32>), usize>::new();
     for line in text.lines() {
         let (name, input, output) = parse(line);
         *families.entry(name).or_default() += 1;
+        if name.starts_with("spherical::") {
+            let fast = name.starts_with("spherical::fast::");
+            let family = without_fast(name).unwrap_or_else(|| name.to_owned());
+            let key = if family == "spherical::invert" {
+                let n = inverts
+                    .entry((name.to_owned(), input[..9].to_vec()))
+                    .or_default();
+                *n += 1;
+                let mut key = input[..9].to_vec();
+                key.push(*n as u32);
+                (family.clone(), key)
+            } else {
+                (family.clone(), input.clone())
+            };
+            if fast {
+                check_fast_against_precise(line, &family, &input, &output, &precise[&key]);
+            } else {
+                precise.insert(key, output.clone());
+            }
+        }
         let w = |v: &[u32]| v.iter().map(|&x| u128::from(x)).collect::<Vec<_>>();
         match name {
             "basu_owen::sample" => {
@@ -323,8 +373,8 @@ fn every_golden_line_agrees_with_an_independent_reference() {
                 let want = lowbias32_plain(u ^ lowbias32_plain((!u).wrapping_add(0x9e37_79b9)));
                 assert_eq!(output[0], want, "{line}");
             }
-            "spherical::solid_angle" => {
-                let (t, _) = spherical_reference(&input);
+            "spherical::solid_angle" | "spherical::fast::solid_angle" => {
+                let (t, _) = spherical_reference(&input, name.contains("::fast::"));
                 let want = van_oosterom(t);
                 let got = f64::from(f32::from_bits(output[0]));
                 assert!(
@@ -332,8 +382,11 @@ fn every_golden_line_agrees_with_an_independent_reference() {
                     "{line}: {got} vs {want}"
                 );
             }
-            "spherical::sample" | "spherical::sample_basu_owen" => {
-                let (t, tri) = spherical_reference(&input);
+            "spherical::sample"
+            | "spherical::sample_basu_owen"
+            | "spherical::fast::sample"
+            | "spherical::fast::sample_basu_owen" => {
+                let (t, tri) = spherical_reference(&input, name.contains("::fast::"));
                 let w = output
                     .iter()
                     .map(|&x| f64::from(f32::from_bits(x)))
@@ -350,7 +403,7 @@ fn every_golden_line_agrees_with_an_independent_reference() {
                     );
                 }
                 // Near b (u1 → 0) the great circle through b and w is undefined.
-                let arvo = name == "spherical::sample" && arvo_is_well_conditioned(&tri);
+                let arvo = name.ends_with("::sample") && arvo_is_well_conditioned(&tri);
                 if arvo && f32::from_bits(input[10]) > 1e-3 {
                     let u = [input[9], input[10]].map(|x| f64::from(f32::from_bits(x)));
                     // Arvo's construction, inverted in f64: the direction's sample.
@@ -361,8 +414,8 @@ fn every_golden_line_agrees_with_an_independent_reference() {
                     );
                 }
             }
-            "spherical::invert" => {
-                let (t, tri) = spherical_reference(&input);
+            "spherical::invert" | "spherical::fast::invert" => {
+                let (t, tri) = spherical_reference(&input, name.contains("::fast::"));
                 let u = output
                     .iter()
                     .map(|&x| f32::from_bits(x))
@@ -431,9 +484,33 @@ fn every_golden_line_agrees_with_an_independent_reference() {
             other => panic!("golden family {other} has no independent check: add one here"),
         }
     }
-    // The spherical triangles cover each construction.
+    // Every triangle `new` puts on the fast path has its fast lines, and the others
+    // none (each set: 1 solid angle, 4 samples, 4 inverses, 4 Basu–Owen samples).
+    let on_fast_path = trisample_golden::SPHERICAL_TRIANGLES
+        .iter()
+        .filter(|v| {
+            trisample::spherical::SphericalTriangle::new([v[0], v[1], v[2]])
+                .unwrap()
+                .uses_f32_fast_path()
+        })
+        .count();
+    assert!(
+        on_fast_path >= 2,
+        "{on_fast_path} golden triangles on the fast path"
+    );
+    let count = |family: &str| families.get(family).copied().unwrap_or(0);
+    for (names, triangles) in [
+        (trisample_golden::SPHERICAL_PRECISE, SPHERICAL_COUNT),
+        (trisample_golden::SPHERICAL_FAST, on_fast_path),
+    ] {
+        let per_triangle = [1, SPHERICAL_SAMPLE_COUNT, SPHERICAL_SAMPLE_COUNT, 4];
+        for (name, n) in names.iter().zip(per_triangle) {
+            assert_eq!(count(name), n * triangles, "{name}");
+        }
+    }
+    // The spherical triangles cover each construction (on the f64 path).
     let kinds = trisample_golden::SPHERICAL_TRIANGLES.map(|v| {
-        let t = trisample::spherical::SphericalTriangle::new([v[0], v[1], v[2]]).unwrap();
+        let t = trisample::spherical::SphericalTriangle::new_precise([v[0], v[1], v[2]]).unwrap();
         (
             t.uses_planar_fallback(),
             t.uses_hemisphere_fallback(),
@@ -462,6 +539,69 @@ fn every_golden_line_agrees_with_an_independent_reference() {
         families["basu_owen::sample"],
         trisample_golden::SAMPLES.len()
     );
+}
+
+const SPHERICAL_COUNT: usize = trisample_golden::SPHERICAL_TRIANGLES.len();
+const SPHERICAL_SAMPLE_COUNT: usize = trisample_golden::SPHERICAL_SAMPLES.len();
+
+/// A fast-path line against the `f64` path's line of the same triangle and input: the
+/// solid angle within `4·10^-7` relative, a direction of `sample` within
+/// [`FAST_PATH_BOUND`] rad (the fast path's measured worst is `8.7·10^-7`,
+/// `docs/spherical-accuracy.md`; `sample_basu_owen` against the `f64` path at the same
+/// 24-bit square point), an inverse (of the fast path's own sample) within `10^-5`.
+///
+/// [`FAST_PATH_BOUND`]: trisample::spherical::FAST_PATH_BOUND
+fn check_fast_against_precise(
+    line: &str,
+    family: &str,
+    input: &[u32],
+    fast: &[u32],
+    precise: &[u32],
+) {
+    let (got, want) = (f32_words(fast), f32_words(precise));
+    match family {
+        "spherical::solid_angle" => assert!(
+            (got[0] - want[0]).abs() <= 4e-7 * want[0],
+            "{line}: {} vs the f64 path's {}",
+            got[0],
+            want[0]
+        ),
+        "spherical::sample" => {
+            let d = [0, 1, 2].map(|i| got[i] - want[i]);
+            let distance = dot(d, d).sqrt();
+            assert!(
+                distance <= trisample::spherical::FAST_PATH_BOUND,
+                "{line}: {distance:e} rad from the f64 path's sample"
+            );
+        }
+        "spherical::sample_basu_owen" => {
+            // The fast path maps the square point's top 24 bits (the f64 path all 32,
+            // which near a vertex moves the sample by up to ~2^-12): against the f64
+            // path's map of the same 24-bit square point. The square point comes from
+            // `basu_owen::sample` and `low_distortion::invert`, whose golden lines are
+            // checked above against the seed loop and Heitz's fold.
+            use trisample::triangle::{basu_owen, low_distortion};
+            let v: [[f32; 3]; 3] =
+                std::array::from_fn(|k| std::array::from_fn(|i| f32::from_bits(input[3 * k + i])));
+            let square = low_distortion::invert(basu_owen::sample(input[9]));
+            let top = square.map(|x| (x >> 8) as f32 / 16_777_216.0);
+            let want = trisample::spherical::SphericalTriangle::new_precise(v)
+                .expect("valid")
+                .sample(top)
+                .map(f64::from);
+            let d = [0, 1, 2].map(|i| got[i] - want[i]);
+            let distance = dot(d, d).sqrt();
+            assert!(
+                distance <= trisample::spherical::FAST_PATH_BOUND,
+                "{line}: {distance:e} rad from the f64 path's sample of its square point"
+            );
+        }
+        "spherical::invert" => assert!(
+            (got[0] - want[0]).abs() < 1e-5 && (got[1] - want[1]).abs() < 1e-5,
+            "{line}: {got:?} vs the f64 path's {want:?}"
+        ),
+        other => panic!("{line}: no fast-path family {other}"),
+    }
 }
 
 /// The golden mesh's areas by the Gram formula in `f64` (the library uses the cross

@@ -171,46 +171,84 @@ pub const SPHERICAL_TRIANGLES: [[[f32; 3]; 3]; 5] = [
 pub const SPHERICAL_SAMPLES: [[f32; 2]; 4] =
     [[0.0, 0.0], [0.5, 0.5], [0.25, 0.75], [0.999_999_9, 0.1]];
 
+/// The names of one set of spherical records: `solid_angle`, `sample`, `invert`,
+/// `sample_basu_owen`.
+type SphericalNames = [&'static str; 4];
+
+/// The `f64` path's records ([`SphericalTriangle::new_precise`]), bit-identical to the
+/// lines before the `f32` fast path (issue 24).
+pub const SPHERICAL_PRECISE: SphericalNames = [
+    "spherical::solid_angle",
+    "spherical::sample",
+    "spherical::invert",
+    "spherical::sample_basu_owen",
+];
+
+/// The `f32` fast path's records ([`SphericalTriangle::new`]), for the triangles that
+/// take it.
+pub const SPHERICAL_FAST: SphericalNames = [
+    "spherical::fast::solid_angle",
+    "spherical::fast::sample",
+    "spherical::fast::invert",
+    "spherical::fast::sample_basu_owen",
+];
+
 /// `spherical::solid_angle`, `sample`, `sample_basu_owen` and `invert` (of the sampled
-/// directions) on [`SPHERICAL_TRIANGLES`]; inputs are the 9 vertex words first.
+/// directions) on [`SPHERICAL_TRIANGLES`] through `new_precise` (the `f64` path), each
+/// triangle followed by the same records through `new` under the `spherical::fast::`
+/// names when `new` takes the `f32` fast path; inputs are the 9 vertex words first.
 fn spherical(f: &mut dyn FnMut(&Record<'_>)) {
     for v in SPHERICAL_TRIANGLES {
-        let Ok(t) = SphericalTriangle::new([v[0], v[1], v[2]]) else {
-            continue;
-        };
-        let mut input = [0u32; 12];
-        for (slot, x) in input.iter_mut().zip(v.iter().flatten()) {
-            *slot = x.to_bits();
+        let v = [v[0], v[1], v[2]];
+        if let Ok(t) = SphericalTriangle::new_precise(v) {
+            spherical_records(f, SPHERICAL_PRECISE, &v, &t);
         }
+        if let Ok(t) = SphericalTriangle::new(v)
+            && t.uses_f32_fast_path()
+        {
+            spherical_records(f, SPHERICAL_FAST, &v, &t);
+        }
+    }
+}
+
+fn spherical_records(
+    f: &mut dyn FnMut(&Record<'_>),
+    [solid_angle, sample, invert, sample_basu_owen]: SphericalNames,
+    v: &[[f32; 3]; 3],
+    t: &SphericalTriangle,
+) {
+    let mut input = [0u32; 12];
+    for (slot, x) in input.iter_mut().zip(v.iter().flatten()) {
+        *slot = x.to_bits();
+    }
+    f(&Record {
+        name: solid_angle,
+        input: &input[..9],
+        output: &[t.solid_angle().to_bits()],
+    });
+    for u in SPHERICAL_SAMPLES {
+        input[9] = u[0].to_bits();
+        input[10] = u[1].to_bits();
+        let w = t.sample(u);
         f(&Record {
-            name: "spherical::solid_angle",
-            input: &input[..9],
-            output: &[t.solid_angle().to_bits()],
+            name: sample,
+            input: &input[..11],
+            output: &w.map(f32::to_bits),
         });
-        for u in SPHERICAL_SAMPLES {
-            input[9] = u[0].to_bits();
-            input[10] = u[1].to_bits();
-            let w = t.sample(u);
-            f(&Record {
-                name: "spherical::sample",
-                input: &input[..11],
-                output: &w.map(f32::to_bits),
-            });
-            input[9..12].copy_from_slice(&w.map(f32::to_bits));
-            f(&Record {
-                name: "spherical::invert",
-                input: &input[..12],
-                output: &t.invert(w).map(f32::to_bits),
-            });
-        }
-        for u in [0, 0x8000_0000, 0x1234_5678, u32::MAX] {
-            input[9] = u;
-            f(&Record {
-                name: "spherical::sample_basu_owen",
-                input: &input[..10],
-                output: &t.sample_basu_owen(u).map(f32::to_bits),
-            });
-        }
+        input[9..12].copy_from_slice(&w.map(f32::to_bits));
+        f(&Record {
+            name: invert,
+            input: &input[..12],
+            output: &t.invert(w).map(f32::to_bits),
+        });
+    }
+    for u in [0, 0x8000_0000, 0x1234_5678, u32::MAX] {
+        input[9] = u;
+        f(&Record {
+            name: sample_basu_owen,
+            input: &input[..10],
+            output: &t.sample_basu_owen(u).map(f32::to_bits),
+        });
     }
 }
 
