@@ -3,8 +3,10 @@
 //! cells), with inverses, solid angle and density.
 //!
 //! The C struct holds only the three vertices; every call builds the library's
-//! `SphericalTriangle` from them (a few dozen `f64` operations and two `atan2`), and the
-//! batch functions build it once per call.
+//! `SphericalTriangle` from them (`SphericalTriangle::new`: the `f32` fast path for a
+//! well-conditioned triangle, else the `f64` setup), and the batch functions build it
+//! once per call. The `trisample_spherical_*_precise` functions build it with
+//! `SphericalTriangle::new_precise` (the `f64` path for every triangle).
 
 use core::ffi::c_int;
 
@@ -37,8 +39,30 @@ unsafe fn spherical(
     t: *const trisample_spherical_triangle,
 ) -> Result<SphericalTriangle, trisample_status> {
     // SAFETY: C contract.
+    unsafe { build(t, SphericalTriangle::new) }
+}
+
+/// As [`spherical`], on the `f64` path (`SphericalTriangle::new_precise`): the
+/// `trisample_spherical_*_precise` functions.
+///
+/// # Safety
+/// As [`spherical`].
+unsafe fn spherical_precise(
+    t: *const trisample_spherical_triangle,
+) -> Result<SphericalTriangle, trisample_status> {
+    // SAFETY: C contract.
+    unsafe { build(t, SphericalTriangle::new_precise) }
+}
+
+/// # Safety
+/// As [`spherical`].
+unsafe fn build(
+    t: *const trisample_spherical_triangle,
+    new: fn([[f32; 3]; 3]) -> Result<SphericalTriangle, SphericalTriangleError>,
+) -> Result<SphericalTriangle, trisample_status> {
+    // SAFETY: C contract.
     let t = unsafe { get(t) }?;
-    SphericalTriangle::new([t.a, t.b, t.c]).map_err(|e| match e {
+    new([t.a, t.b, t.c]).map_err(|e| match e {
         SphericalTriangleError::NonFinite => TRISAMPLE_ERROR_NON_FINITE,
         SphericalTriangleError::ZeroLength => TRISAMPLE_ERROR_ZERO_LENGTH,
         _ => TRISAMPLE_ERROR_INVALID_ARGUMENT,
@@ -101,6 +125,22 @@ pub unsafe extern "C" fn trisample_spherical_is_degenerate(
     })())
 }
 
+/// `*out` = 1 when `trisample_spherical_sample` and `trisample_spherical_sample_basu_owen`
+/// run the `f32` fast path (a well-conditioned triangle: samples within
+/// `FAST_PATH_BOUND`, `1.07e-6` rad, of the triangle), else 0; the `_precise` functions
+/// never do.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn trisample_spherical_uses_f32_fast_path(
+    t: *const trisample_spherical_triangle,
+    out: *mut c_int,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, c_int::from(spherical(t)?.uses_f32_fast_path()))
+    })())
+}
+
 /// `*out` = the density of `trisample_spherical_sample` with respect to solid angle at
 /// the direction `w` (`1/Ω`, or the planar fallback's exact density; 0 when
 /// degenerate, or for a zero or non-finite `w`).
@@ -118,7 +158,7 @@ pub unsafe extern "C" fn trisample_spherical_pdf(
 }
 
 /// `out[0..3]` = the unit direction of the sample `(u0, u1)` in `[0, 1)` (Arvo's map,
-/// computed in `f64`).
+/// in `f32` on the fast path, else in `f64`).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_sample(
     t: *const trisample_spherical_triangle,
@@ -219,6 +259,183 @@ pub unsafe extern "C" fn trisample_spherical_sample_basu_owen_slice(
             &[(1, 2)],
         )?;
         let t = spherical(t)?;
+        map(u, n, out.cast::<[f32; 3]>(), |u| t.sample_basu_owen(u))
+    })())
+}
+
+// The `f64` path (`SphericalTriangle::new_precise`): every function above but
+// `is_degenerate` (the same on both paths), named with `_precise`.
+
+/// As `trisample_spherical_vertices`, on the `f64` path for every triangle (the crate's
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
+/// `spherical::` golden lines).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn trisample_spherical_vertices_precise(
+    t: *const trisample_spherical_triangle,
+    out: *mut [[f32; 3]; 3],
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, spherical_precise(t)?.vertices())
+    })())
+}
+
+/// As `trisample_spherical_solid_angle`, on the `f64` path for every triangle (the crate's
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
+/// `spherical::` golden lines).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn trisample_spherical_solid_angle_precise(
+    t: *const trisample_spherical_triangle,
+    out: *mut f32,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, spherical_precise(t)?.solid_angle())
+    })())
+}
+
+/// As `trisample_spherical_hemisphere_deficit`, on the `f64` path for every triangle (the crate's
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
+/// `spherical::` golden lines).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn trisample_spherical_hemisphere_deficit_precise(
+    t: *const trisample_spherical_triangle,
+    out: *mut f64,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, spherical_precise(t)?.hemisphere_deficit())
+    })())
+}
+
+/// As `trisample_spherical_pdf`, on the `f64` path for every triangle (the crate's
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
+/// `spherical::` golden lines).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn trisample_spherical_pdf_precise(
+    t: *const trisample_spherical_triangle,
+    w: *const [f32; 3],
+    out: *mut f32,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, w, out)?;
+        put(out, spherical_precise(t)?.pdf(get(w)?))
+    })())
+}
+
+/// As `trisample_spherical_sample`, on the `f64` path for every triangle (the crate's
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
+/// `spherical::` golden lines).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn trisample_spherical_sample_precise(
+    t: *const trisample_spherical_triangle,
+    u0: f32,
+    u1: f32,
+    out: *mut [f32; 3],
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, spherical_precise(t)?.sample([u0, u1]))
+    })())
+}
+
+/// As `trisample_spherical_invert`, on the `f64` path for every triangle (the crate's
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
+/// `spherical::` golden lines).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn trisample_spherical_invert_precise(
+    t: *const trisample_spherical_triangle,
+    w: *const [f32; 3],
+    out: *mut [f32; 2],
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, w, out)?;
+        put(out, spherical_precise(t)?.invert(get(w)?))
+    })())
+}
+
+/// As `trisample_spherical_sample_basu_owen`, on the `f64` path for every triangle (the crate's
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
+/// `spherical::` golden lines).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn trisample_spherical_sample_basu_owen_precise(
+    t: *const trisample_spherical_triangle,
+    u: u32,
+    out: *mut [f32; 3],
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, spherical_precise(t)?.sample_basu_owen(u))
+    })())
+}
+
+/// As `trisample_spherical_invert_basu_owen`, on the `f64` path for every triangle (the crate's
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
+/// `spherical::` golden lines).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn trisample_spherical_invert_basu_owen_precise(
+    t: *const trisample_spherical_triangle,
+    w: *const [f32; 3],
+    out: *mut u32,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, w, out)?;
+        put(out, spherical_precise(t)?.invert_basu_owen(get(w)?))
+    })())
+}
+
+/// As `trisample_spherical_sample_slice`, on the `f64` path for every triangle (the crate's
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
+/// `spherical::` golden lines).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn trisample_spherical_sample_slice_precise(
+    t: *const trisample_spherical_triangle,
+    u: *const f32,
+    n: usize,
+    out: *mut f32,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        checks(
+            &[
+                Arg::one(t),
+                Arg::n(u.cast::<[f32; 2]>(), n),
+                Arg::n(out.cast::<[f32; 3]>(), n),
+            ],
+            &[(1, 2)],
+        )?;
+        let t = spherical_precise(t)?;
+        map(u.cast::<[f32; 2]>(), n, out.cast::<[f32; 3]>(), |u| {
+            t.sample(u)
+        })
+    })())
+}
+
+/// As `trisample_spherical_sample_basu_owen_slice`, on the `f64` path for every triangle (the crate's
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
+/// `spherical::` golden lines).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn trisample_spherical_sample_basu_owen_slice_precise(
+    t: *const trisample_spherical_triangle,
+    u: *const u32,
+    n: usize,
+    out: *mut f32,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        checks(
+            &[Arg::one(t), Arg::n(u, n), Arg::n(out.cast::<[f32; 3]>(), n)],
+            &[(1, 2)],
+        )?;
+        let t = spherical_precise(t)?;
         map(u, n, out.cast::<[f32; 3]>(), |u| t.sample_basu_owen(u))
     })())
 }

@@ -235,40 +235,75 @@ static const uint32_t SPHERICAL_TRIANGLES[5][9] = {
 static const uint32_t SPHERICAL_SAMPLES[4][2] = {
     {0, 0}, {0x3f000000u, 0x3f000000u}, {0x3e800000u, 0x3f400000u}, {0x3f7ffffeu, 0x3dcccccdu}};
 
-static void spherical(void) {
+/* One triangle's records: the f64 path's (`_precise`, the `spherical::` names) or
+   the fast path's (the `spherical::fast::` names). */
+typedef int (*solid_angle_fn)(const trisample_spherical_triangle *, float *);
+typedef int (*sample_fn)(const trisample_spherical_triangle *, float, float, float[3]);
+typedef int (*invert_fn)(const trisample_spherical_triangle *, const float[3], float[2]);
+typedef int (*basu_owen_fn)(const trisample_spherical_triangle *, uint32_t, float[3]);
+struct spherical_path {
+  const char *names[4]; /* solid_angle, sample, invert, sample_basu_owen */
+  solid_angle_fn solid_angle;
+  sample_fn sample;
+  invert_fn invert;
+  basu_owen_fn sample_basu_owen;
+};
+static const struct spherical_path PRECISE = {
+    {"spherical::solid_angle", "spherical::sample", "spherical::invert",
+     "spherical::sample_basu_owen"},
+    trisample_spherical_solid_angle_precise, trisample_spherical_sample_precise,
+    trisample_spherical_invert_precise, trisample_spherical_sample_basu_owen_precise};
+static const struct spherical_path FAST = {
+    {"spherical::fast::solid_angle", "spherical::fast::sample", "spherical::fast::invert",
+     "spherical::fast::sample_basu_owen"},
+    trisample_spherical_solid_angle, trisample_spherical_sample, trisample_spherical_invert,
+    trisample_spherical_sample_basu_owen};
+
+static void spherical_records(const trisample_spherical_triangle *t, const uint32_t *vertices,
+                              const struct spherical_path *p) {
   static const uint32_t BASU_OWEN[4] = {0, 0x80000000u, 0x12345678u, 0xffffffffu};
-  size_t k, j, i;
+  size_t j, i;
+  uint32_t in[12], out[3];
+  float w[3], u[2], omega;
+  for (i = 0; i < 9; i++) in[i] = vertices[i];
+  check(p->solid_angle(t, &omega));
+  out[0] = to_bits(omega);
+  record(p->names[0], in, 9, out, 1);
+  for (j = 0; j < 4; j++) {
+    in[9] = SPHERICAL_SAMPLES[j][0];
+    in[10] = SPHERICAL_SAMPLES[j][1];
+    check(p->sample(t, from_bits(in[9]), from_bits(in[10]), w));
+    for (i = 0; i < 3; i++) out[i] = to_bits(w[i]);
+    record(p->names[1], in, 11, out, 3);
+    for (i = 0; i < 3; i++) in[9 + i] = out[i];
+    check(p->invert(t, w, u));
+    out[0] = to_bits(u[0]);
+    out[1] = to_bits(u[1]);
+    record(p->names[2], in, 12, out, 2);
+  }
+  for (j = 0; j < 4; j++) {
+    in[9] = BASU_OWEN[j];
+    check(p->sample_basu_owen(t, BASU_OWEN[j], w));
+    for (i = 0; i < 3; i++) out[i] = to_bits(w[i]);
+    record(p->names[3], in, 10, out, 3);
+  }
+}
+
+/* Each triangle on the f64 path, then on the fast path when it takes it (the order of
+   tests/golden/generator.rs). */
+static void spherical(void) {
+  size_t k, i;
   for (k = 0; k < 5; k++) {
     trisample_spherical_triangle t;
-    uint32_t in[12], out[3];
-    float w[3], u[2], omega;
-    for (i = 0; i < 9; i++) in[i] = SPHERICAL_TRIANGLES[k][i];
+    int fast = 0;
     for (i = 0; i < 3; i++) {
-      t.a[i] = from_bits(in[i]);
-      t.b[i] = from_bits(in[3 + i]);
-      t.c[i] = from_bits(in[6 + i]);
+      t.a[i] = from_bits(SPHERICAL_TRIANGLES[k][i]);
+      t.b[i] = from_bits(SPHERICAL_TRIANGLES[k][3 + i]);
+      t.c[i] = from_bits(SPHERICAL_TRIANGLES[k][6 + i]);
     }
-    check(trisample_spherical_solid_angle(&t, &omega));
-    out[0] = to_bits(omega);
-    record("spherical::solid_angle", in, 9, out, 1);
-    for (j = 0; j < 4; j++) {
-      in[9] = SPHERICAL_SAMPLES[j][0];
-      in[10] = SPHERICAL_SAMPLES[j][1];
-      check(trisample_spherical_sample(&t, from_bits(in[9]), from_bits(in[10]), w));
-      for (i = 0; i < 3; i++) out[i] = to_bits(w[i]);
-      record("spherical::sample", in, 11, out, 3);
-      for (i = 0; i < 3; i++) in[9 + i] = out[i];
-      check(trisample_spherical_invert(&t, w, u));
-      out[0] = to_bits(u[0]);
-      out[1] = to_bits(u[1]);
-      record("spherical::invert", in, 12, out, 2);
-    }
-    for (j = 0; j < 4; j++) {
-      in[9] = BASU_OWEN[j];
-      check(trisample_spherical_sample_basu_owen(&t, BASU_OWEN[j], w));
-      for (i = 0; i < 3; i++) out[i] = to_bits(w[i]);
-      record("spherical::sample_basu_owen", in, 10, out, 3);
-    }
+    spherical_records(&t, SPHERICAL_TRIANGLES[k], &PRECISE);
+    check(trisample_spherical_uses_f32_fast_path(&t, &fast));
+    if (fast) spherical_records(&t, SPHERICAL_TRIANGLES[k], &FAST);
   }
 }
 

@@ -205,6 +205,50 @@ static int c_sph_sample_bo_slice(void *const p[SLOTS], size_t n) {
   return trisample_spherical_sample_basu_owen_slice(SPH(0), U32(1), n, F32(2));
 }
 
+/* The f64 path (`_precise`) and the fast-path query. */
+static int c_sph_vertices_p(void *const p[SLOTS], size_t n) {
+  UNUSED;
+  return trisample_spherical_vertices_precise(SPH(0), M33(1));
+}
+static int c_sph_solid_angle_p(void *const p[SLOTS], size_t n) {
+  UNUSED;
+  return trisample_spherical_solid_angle_precise(SPH(0), F32(1));
+}
+static int c_sph_deficit_p(void *const p[SLOTS], size_t n) {
+  UNUSED;
+  return trisample_spherical_hemisphere_deficit_precise(SPH(0), F64(1));
+}
+static int c_sph_fast(void *const p[SLOTS], size_t n) {
+  UNUSED;
+  return trisample_spherical_uses_f32_fast_path(SPH(0), (int *)P(1));
+}
+static int c_sph_pdf_p(void *const p[SLOTS], size_t n) {
+  UNUSED;
+  return trisample_spherical_pdf_precise(SPH(0), F32(1), F32(2));
+}
+static int c_sph_sample_p(void *const p[SLOTS], size_t n) {
+  UNUSED;
+  return trisample_spherical_sample_precise(SPH(0), 0.5f, 0.5f, F32(1));
+}
+static int c_sph_invert_p(void *const p[SLOTS], size_t n) {
+  UNUSED;
+  return trisample_spherical_invert_precise(SPH(0), F32(1), F32(2));
+}
+static int c_sph_sample_bo_p(void *const p[SLOTS], size_t n) {
+  UNUSED;
+  return trisample_spherical_sample_basu_owen_precise(SPH(0), 7, F32(1));
+}
+static int c_sph_invert_bo_p(void *const p[SLOTS], size_t n) {
+  UNUSED;
+  return trisample_spherical_invert_basu_owen_precise(SPH(0), F32(1), U32(2));
+}
+static int c_sph_sample_slice_p(void *const p[SLOTS], size_t n) {
+  return trisample_spherical_sample_slice_precise(SPH(0), F32(1), n, F32(2));
+}
+static int c_sph_sample_bo_slice_p(void *const p[SLOTS], size_t n) {
+  return trisample_spherical_sample_basu_owen_slice_precise(SPH(0), U32(1), n, F32(2));
+}
+
 /* ----- world-space triangles ----- */
 static int c_tri_new(void *const p[SLOTS], size_t n) {
   UNUSED;
@@ -440,6 +484,27 @@ static const struct fcase CASES[] = {
     {"spherical_sample_slice", c_sph_sample_slice, 3, 1, 1, 2, 2, TRISAMPLE_ERROR_ZERO_LENGTH,
      IN(ZERO_VERTEX)},
     {"spherical_sample_basu_owen_slice", c_sph_sample_bo_slice, 3, 1, 1, 2, 2,
+     TRISAMPLE_ERROR_NON_FINITE, IN(NAN_VERTEX)},
+    {"spherical_vertices_precise", c_sph_vertices_p, 2, 0, -1, -1, 1, TRISAMPLE_ERROR_ZERO_LENGTH,
+     IN(ZERO_VERTEX)},
+    {"spherical_solid_angle_precise", c_sph_solid_angle_p, 2, 0, -1, -1, 1, TRISAMPLE_ERROR_NON_FINITE,
+     IN(NAN_VERTEX)},
+    {"spherical_hemisphere_deficit_precise", c_sph_deficit_p, 2, 0, -1, -1, 1,
+     TRISAMPLE_ERROR_ZERO_LENGTH, IN(ZERO_VERTEX)},
+    {"spherical_uses_f32_fast_path", c_sph_fast, 2, 0, -1, -1, 1, TRISAMPLE_ERROR_ZERO_LENGTH,
+     IN(ZERO_VERTEX)},
+    {"spherical_pdf_precise", c_sph_pdf_p, 3, 0, -1, -1, 1, TRISAMPLE_ERROR_ZERO_LENGTH, IN(ZERO_VERTEX)},
+    {"spherical_sample_precise", c_sph_sample_p, 2, 0, -1, -1, 1, TRISAMPLE_ERROR_ZERO_LENGTH,
+     IN(ZERO_VERTEX)},
+    {"spherical_invert_precise", c_sph_invert_p, 3, 0, -1, -1, 1, TRISAMPLE_ERROR_ZERO_LENGTH,
+     IN(ZERO_VERTEX)},
+    {"spherical_sample_basu_owen_precise", c_sph_sample_bo_p, 2, 0, -1, -1, 1,
+     TRISAMPLE_ERROR_ZERO_LENGTH, IN(ZERO_VERTEX)},
+    {"spherical_invert_basu_owen_precise", c_sph_invert_bo_p, 3, 0, -1, -1, 1,
+     TRISAMPLE_ERROR_ZERO_LENGTH, IN(ZERO_VERTEX)},
+    {"spherical_sample_slice_precise", c_sph_sample_slice_p, 3, 1, 1, 2, 2, TRISAMPLE_ERROR_ZERO_LENGTH,
+     IN(ZERO_VERTEX)},
+    {"spherical_sample_basu_owen_slice_precise", c_sph_sample_bo_slice_p, 3, 1, 1, 2, 2,
      TRISAMPLE_ERROR_NON_FINITE, IN(NAN_VERTEX)},
 
     {"triangle_new", c_tri_new, 2, 0, -1, -1, 1, TRISAMPLE_ERROR_NON_FINITE, IN(NAN_VERTICES)},
