@@ -45,6 +45,11 @@ export type Numbers = ArrayLike<number>;
 export type Vertices = Numbers | ArrayLike<ArrayLike<number>>;
 export type Mapping = 'basu-owen' | 'square-root' | 'low-distortion';
 export type Randomization = 'none' | 'cranley-patterson' | 'xor' | 'owen2' | 'owen4';
+/** The spherical functions' last argument. */
+export interface SphericalOptions {
+  /** The f64 path for every triangle (`SphericalTriangle::new_precise`); default false. */
+  precise?: boolean;
+}
 export interface SequenceOptions {
   /** First index (default 0; start + n must not pass 2^32). */
   start?: number;
@@ -130,17 +135,23 @@ export interface Trisample extends Core {
   triangleSampleInto(v: Vertices, samples: Numbers, out: Float32Array, mapping?: Mapping): Float32Array;
   triangleInvert(v: Vertices, points: Numbers, mapping?: Mapping): Uint32Array;
   triangleInvertInto(v: Vertices, points: Numbers, out: Uint32Array, mapping?: Mapping): Uint32Array;
-  sphericalSolidAngle(v: Vertices): number;
+  /**
+   * Spherical triangles: every function takes `{ precise: true }` last for the f64 path
+   * on every triangle (the crate's `SphericalTriangle::new_precise`: the golden
+   * `spherical::` lines, within ~6e-8 rad); without it, well-conditioned triangles take
+   * the f32 fast path (`SphericalTriangle::new`, within 1.07e-6 rad).
+   */
+  sphericalSolidAngle(v: Vertices, options?: SphericalOptions): number;
   /** Arvo's map: 2 floats per sample → unit directions (3 floats). */
-  sphericalSample(v: Vertices, samples: Numbers): Float32Array;
-  sphericalSampleInto(v: Vertices, samples: Numbers, out: Float32Array): Float32Array;
+  sphericalSample(v: Vertices, samples: Numbers, options?: SphericalOptions): Float32Array;
+  sphericalSampleInto(v: Vertices, samples: Numbers, out: Float32Array, options?: SphericalOptions): Float32Array;
   /** One u32 per sample through the Basu–Owen cells → unit directions. */
-  sphericalSampleBasuOwen(v: Vertices, samples: Numbers): Float32Array;
-  sphericalSampleBasuOwenInto(v: Vertices, samples: Numbers, out: Float32Array): Float32Array;
-  sphericalInvert(v: Vertices, directions: Numbers): Float32Array;
-  sphericalInvertInto(v: Vertices, directions: Numbers, out: Float32Array): Float32Array;
-  sphericalInvertBasuOwen(v: Vertices, directions: Numbers): Uint32Array;
-  sphericalInvertBasuOwenInto(v: Vertices, directions: Numbers, out: Uint32Array): Uint32Array;
+  sphericalSampleBasuOwen(v: Vertices, samples: Numbers, options?: SphericalOptions): Float32Array;
+  sphericalSampleBasuOwenInto(v: Vertices, samples: Numbers, out: Float32Array, options?: SphericalOptions): Float32Array;
+  sphericalInvert(v: Vertices, directions: Numbers, options?: SphericalOptions): Float32Array;
+  sphericalInvertInto(v: Vertices, directions: Numbers, out: Float32Array, options?: SphericalOptions): Float32Array;
+  sphericalInvertBasuOwen(v: Vertices, directions: Numbers, options?: SphericalOptions): Uint32Array;
+  sphericalInvertBasuOwenInto(v: Vertices, directions: Numbers, out: Uint32Array, options?: SphericalOptions): Uint32Array;
   vanDerCorput2(n: number, options?: SequenceOptions): Uint32Array;
   /** `out.length` points from `start` into `out`. */
   vanDerCorput2Into(out: Uint32Array, options?: SequenceOptions): Uint32Array;

@@ -461,15 +461,24 @@ export async function instantiate(file, source) {
     ['sphericalInvert', 'directions', f32Array, 3, 2, Float32Array, 0, 'spherical_invert'],
     ['sphericalInvertBasuOwen', 'directions', f32Array, 3, 1, Uint32Array, 1, 'spherical_invert'],
   ];
+  // `{ precise: true }`: the f64 path for every triangle (SphericalTriangle::new_precise;
+  // the golden `spherical::` lines), else `new` (the f32 fast path where it applies).
+  const precise = (fn, options) => {
+    const { precise: p = false } = optionsArg(fn, options, ['precise']);
+    if (typeof p !== 'boolean') throw invalid(fn, 'precise must be a boolean', p);
+    return p;
+  };
   const spherical = {};
   for (const [name, arg, arrayOf, inWidth, outWidth, Out, mode, exp] of SPHERICAL) {
     for (const into of [false, true]) {
       const fn = into ? `${name}Into` : name;
-      spherical[fn] = (v, a, out) => {
+      spherical[fn] = (v, a, ...rest) => {
+        const [out, options] = into ? rest : [undefined, rest[0]];
+        const m = mode | (precise(fn, options) ? 2 : 0);
         const input = arrayOf(fn, arg, a, { width: inWidth });
         const length = (input.length / inWidth) * outWidth;
         const o = into ? outArg(fn, out, Out, length) : new Out(length);
-        return world(fn, v, input, inWidth, o, outWidth, (i, n, q) => x[exp](0, mode, i, n, q));
+        return world(fn, v, input, inWidth, o, outWidth, (i, n, q) => x[exp](0, m, i, n, q));
       };
     }
   }
@@ -507,7 +516,12 @@ export async function instantiate(file, source) {
     triangleSampleInto: triangleSampleOf(true),
     triangleInvert: triangleInvertOf(false),
     triangleInvertInto: triangleInvertOf(true),
-    sphericalSolidAngle: (v) => scalar(x.spherical_solid_angle, 'sphericalSolidAngle', v),
+    sphericalSolidAngle: (v, options) =>
+      scalar(
+        precise('sphericalSolidAngle', options) ? x.spherical_solid_angle_precise : x.spherical_solid_angle,
+        'sphericalSolidAngle',
+        v,
+      ),
     ...spherical,
 
     vanDerCorput2: vanDerCorput('vanDerCorput2', 2),

@@ -8,7 +8,11 @@ import { load as loadCore } from 'trisample/core';
 
 const golden = readFileSync(process.env.GOLDEN, 'utf8');
 const words = (s) => (s === '[]' ? [] : s.slice(1, -1).split(', ').map((w) => parseInt(w, 16)));
+// The names records() was asked for: the last test fails on any other name in the file
+// that is not in ABSENT.
+const asked = new Set();
 function records(name) {
+  asked.add(name);
   return golden
     .trimEnd()
     .split('\n')
@@ -98,3 +102,58 @@ test('full: world-space and spherical triangles, generators', async () => {
   // Pcg32(42, 54): its first output is O'Neill's published 0xa15c02b7.
   assert.equal(ts.pcg32(1, { seed: 42 })[0], 0xa15c02b7);
 });
+
+// Spherical triangles: the f64 path's lines (`spherical::`) through `{ precise: true }`,
+// the f32 fast path's (`spherical::fast::`) through the default, scalar and batch.
+test('full: spherical triangles on both paths match the golden vectors', async () => {
+  const ts = await load();
+  for (const [prefix, options] of [['spherical::', { precise: true }], ['spherical::fast::', undefined]]) {
+    const opt = options === undefined ? [] : [options];
+    const tri = (i) => f32(i.slice(0, 9));
+    const solid = records(`${prefix}solid_angle`);
+    assert.ok(solid.length > 0, `${prefix}solid_angle: golden records present`);
+    for (const [i, out] of solid) assert.deepEqual(bitsOf([ts.sphericalSolidAngle(tri(i), ...opt)]), out);
+    const families = [
+      ['sample', 11, (t, rest) => ts.sphericalSample(t, f32(rest), ...opt)],
+      ['invert', 12, (t, rest) => ts.sphericalInvert(t, f32(rest), ...opt)],
+      ['sample_basu_owen', 10, (t, rest) => ts.sphericalSampleBasuOwen(t, Uint32Array.from(rest), ...opt)],
+    ];
+    for (const [family, width, run] of families) {
+      const rs = records(`${prefix}${family}`);
+      assert.ok(rs.length > 0, `${prefix}${family}: golden records present`);
+      for (const [i, out] of rs) {
+        assert.equal(i.length, width);
+        assert.deepEqual(bitsOf(run(tri(i), i.slice(9))), out, `${prefix}${family} ${i}`);
+      }
+    }
+  }
+  // The Into forms take the options after `out`; a wrong option throws.
+  const [[i, out]] = records('spherical::sample');
+  const o = new Float32Array(3);
+  assert.deepEqual(bitsOf(ts.sphericalSampleInto(f32(i.slice(0, 9)), f32(i.slice(9)), o, { precise: true })), out);
+  assert.throws(() => ts.sphericalSample(f32(i.slice(0, 9)), f32(i.slice(9)), { precise: 1 }), TrisampleError);
+  assert.throws(() => ts.sphericalSolidAngle(f32(i.slice(0, 9)), { fast: true }), TrisampleError);
+});
+
+// Families of the golden file the package does not check here, with the reason; any
+// other name the tests above did not ask for fails.
+const ABSENT = {
+  'random::Pcg32::new': 'pcg32 is checked by its published first output (above)',
+  'random::Pcg32::from_seed': 'no seed-only constructor in the package',
+  'random::hash32': 'no hash in the package',
+  'random::hash32_pair': 'no hash in the package',
+  'mesh::table': 'no mesh in the package',
+  'mesh::sample': 'no mesh in the package',
+  'mesh::apportion': 'no mesh in the package',
+  'mesh::table_i32': 'no mesh in the package',
+  'mesh::sample_i32': 'no mesh in the package',
+  'mesh::apportion_i32': 'no mesh in the package',
+};
+test('every golden family is checked above or listed as absent', () => {
+  const names = new Set(golden.trimEnd().split('\n').map((line) => line.split(' ')[0]));
+  const unknown = [...names].filter((n) => !asked.has(n) && !(n in ABSENT));
+  assert.deepEqual(unknown, [], 'golden families no test checks');
+  const stale = Object.keys(ABSENT).filter((n) => !names.has(n) || asked.has(n));
+  assert.deepEqual(stale, [], 'ABSENT entries that are checked or gone');
+});
+

@@ -186,8 +186,18 @@ pub extern "C" fn triangle_invert(tri: u32, mapping: u32, inp: u32, n: u32, out:
     }
 }
 
-fn spherical(at: u32) -> Result<SphericalTriangle, i32> {
-    SphericalTriangle::new(vertices(at)?).map_err(|e| match e {
+/// Bit 0 of a spherical function's `mode`: the Basu–Owen form. Bit 1: the `f64` path
+/// for every triangle (`SphericalTriangle::new_precise`), else `new` (the `f32` fast
+/// path where it applies).
+const SPHERICAL_PRECISE: u32 = 2;
+
+fn spherical(at: u32, mode: u32) -> Result<SphericalTriangle, i32> {
+    let new = if mode & SPHERICAL_PRECISE != 0 {
+        SphericalTriangle::new_precise
+    } else {
+        SphericalTriangle::new
+    };
+    new(vertices(at)?).map_err(|e| match e {
         SphericalTriangleError::NonFinite => E_NON_FINITE,
         SphericalTriangleError::ZeroLength => E_ZERO_LENGTH,
         _ => E_INVALID_ARGUMENT,
@@ -197,36 +207,46 @@ fn spherical(at: u32) -> Result<SphericalTriangle, i32> {
 /// The solid angle of the spherical triangle at `tri`, as one `f32` at `out`.
 #[unsafe(no_mangle)]
 pub extern "C" fn spherical_solid_angle(tri: u32, out: u32) -> i32 {
-    match spherical(tri) {
+    match spherical(tri, 0) {
         Ok(t) => store(out, t.solid_angle()),
         Err(e) => e,
     }
 }
 
-/// Spherical triangle at `tri`: `n` samples to `n` directions (3 `f32`); `basu_owen`
-/// nonzero: one `u32` per sample (`sample_basu_owen`), else two `f32` (Arvo).
+/// As [`spherical_solid_angle`], on the `f64` path (`new_precise`).
 #[unsafe(no_mangle)]
-pub extern "C" fn spherical_sample(tri: u32, basu_owen: u32, inp: u32, n: u32, out: u32) -> i32 {
-    let t = match spherical(tri) {
+pub extern "C" fn spherical_solid_angle_precise(tri: u32, out: u32) -> i32 {
+    match spherical(tri, SPHERICAL_PRECISE) {
+        Ok(t) => store(out, t.solid_angle()),
+        Err(e) => e,
+    }
+}
+
+/// Spherical triangle at `tri`: `n` samples to `n` directions (3 `f32`); `mode` bit 0
+/// set: one `u32` per sample (`sample_basu_owen`), else two `f32` (Arvo); bit 1: the
+/// `f64` path ([`SPHERICAL_PRECISE`]).
+#[unsafe(no_mangle)]
+pub extern "C" fn spherical_sample(tri: u32, mode: u32, inp: u32, n: u32, out: u32) -> i32 {
+    let t = match spherical(tri, mode) {
         Ok(t) => t,
         Err(e) => return e,
     };
-    if basu_owen != 0 {
+    if mode & 1 != 0 {
         map(inp, n, out, |[u]| Ok(bits(t.sample_basu_owen(u))))
     } else {
         map(inp, n, out, |u: [u32; 2]| Ok(bits(t.sample(u.map(f)))))
     }
 }
 
-/// Spherical triangle at `tri`: `n` directions to samples (`basu_owen` nonzero: one
-/// `u32` each, else two `f32`).
+/// Spherical triangle at `tri`: `n` directions to samples (`mode` bit 0 set: one
+/// `u32` each, else two `f32`; bit 1: the `f64` path).
 #[unsafe(no_mangle)]
-pub extern "C" fn spherical_invert(tri: u32, basu_owen: u32, inp: u32, n: u32, out: u32) -> i32 {
-    let t = match spherical(tri) {
+pub extern "C" fn spherical_invert(tri: u32, mode: u32, inp: u32, n: u32, out: u32) -> i32 {
+    let t = match spherical(tri, mode) {
         Ok(t) => t,
         Err(e) => return e,
     };
-    if basu_owen != 0 {
+    if mode & 1 != 0 {
         map(inp, n, out, |w: [u32; 3]| {
             Ok([t.invert_basu_owen(w.map(f))])
         })
