@@ -111,6 +111,10 @@ ABSENT = {
     "spherical::sample": "no spherical triangles in the package",
     "spherical::sample_basu_owen": "no spherical triangles in the package",
     "spherical::invert": "no spherical triangles in the package",
+    "spherical::fast::solid_angle": "no spherical triangles in the package",
+    "spherical::fast::sample": "no spherical triangles in the package",
+    "spherical::fast::sample_basu_owen": "no spherical triangles in the package",
+    "spherical::fast::invert": "no spherical triangles in the package",
     "mesh::sample": "Mesh.sample takes sequences, not raw 64-bit samples "
     "(its points are checked against the CLI in test_cli.py)",
     "mesh::table_i32": "Mesh positions are float",
