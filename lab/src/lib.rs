@@ -4,11 +4,12 @@
 //! (`examples/report/`) and the pmj timing (`examples/pmj_timing.rs`), so that their
 //! dependencies (criterion, openqmc-rs, sobol_burley, png, indicatif, serde_json) are
 //! not dev-dependencies of the library and a user's first `cargo run` or `cargo test`
-//! does not build them. See `docs/speed.md` and `docs/report.md`.
+//! does not build them. `build.rs` compiles the seed's C++ for `benches/regimes.rs` (g++). See `docs/speed.md` and `docs/report.md`.
 //!
 //! ```text
 //! cargo bench -p trisample-lab --bench time
 //! cargo bench -p trisample-lab --bench instructions
+//! cargo bench -p trisample-lab --bench regimes
 //! cargo run --release -p trisample-lab --example report -- --quick
 //! cargo run --release -p trisample-lab --example pmj_timing
 //! ```
