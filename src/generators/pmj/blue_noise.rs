@@ -30,22 +30,31 @@ impl Pmj02Iter<'_> {
         let cap = cap_d2(m.min(16));
         let mut best: Option<([u32; 2], u64)> = None;
         let mut gathered = Neighbours::new();
+        let mut quantized = Quantized::new();
         for &cell in cells {
             let Some(strata) = self.pick_strata(cell) else {
                 continue;
             };
             let origin = strata.map(|s| within(s, m, 0));
             let lattice = Lattice::new([self.rng.next_u32(), self.rng.next_u32()], per_cell);
-            let near = self
-                .neighbours(origin, m, &mut gathered)
-                .then_some(&gathered);
-            let (off, d2) = match near.and_then(|n| n.quantized(m)) {
-                Some(q) => {
-                    let off = lattice.offset(q.farthest(&lattice, per_cell, m), m);
+            // First only the points that can come within the cap (plus the coarse
+            // grid's error) of the box; if the coarse grid does not cover those, the
+            // full gather, so that the exact path sees what it always saw.
+            let prune = prune_d2(m);
+            let mut found = self.neighbours(origin, m, &mut gathered, prune);
+            let mut coarse = found && gathered.quantize_into(m, &mut quantized);
+            if !coarse && prune < u64::MAX {
+                found = self.neighbours(origin, m, &mut gathered, u64::MAX);
+                coarse = found && gathered.quantize_into(m, &mut quantized);
+            }
+            let near = found.then_some(&gathered);
+            let (off, d2) = match near {
+                Some(near) if coarse => {
+                    let off = lattice.offset(quantized.farthest(&lattice, per_cell, m), m);
                     // The exact distance of the winner, to compare the two cells.
-                    (off, near.map_or(0, |n| n.nearest_d2(off, 0)))
+                    (off, near.nearest_d2(off, 0))
                 }
-                None => self.best_exact(&lattice, per_cell, origin, near),
+                _ => self.best_exact(&lattice, per_cell, origin, near),
             };
             // Capped as the candidates were: a tie at the cap keeps the first cell.
             let d2 = d2.min(cap);
@@ -97,23 +106,30 @@ const fn at_offset(origin: [u32; 2], off: [u32; 2]) -> [u32; 2] {
 impl Neighbours {
     /// The points in the coarse units of [`Quantized`] for a box of side `2^(32-m)`,
     /// or `None` if one of them is too far for its invariant.
+    #[cfg(test)]
     fn quantized(&self, m: u32) -> Option<Quantized> {
-        let shift = 32u32.checked_sub(m + QUANT_BITS)?;
-        let limit = (1i64 << (m + QUANT_BITS - 1).min(14)) - (1 << QUANT_BITS);
-        let mut q = Quantized {
-            items: [[0; 2]; MAX_NEIGHBOURS],
-            len: 0,
+        let mut q = Quantized::new();
+        self.quantize_into(m, &mut q).then_some(q)
+    }
+
+    /// [`Self::quantized`] into `q` (reused across boxes: no copies of its array);
+    /// `false`, with `q` unspecified, if a point is too far for the invariant.
+    fn quantize_into(&self, m: u32, q: &mut Quantized) -> bool {
+        let Some(shift) = 32u32.checked_sub(m + QUANT_BITS) else {
+            return false;
         };
+        let limit = (1i64 << (m + QUANT_BITS - 1).min(14)) - (1 << QUANT_BITS);
+        q.len = 0;
         for ((rel, _), slot) in self.items.iter().take(self.len).zip(q.items.iter_mut()) {
             // The signed short-way offset, floored to the unit.
             let [x, y] = rel.map(|r| i64::from(r as i32) >> shift);
             if x.abs() > limit || y.abs() > limit {
-                return None;
+                return false;
             }
             *slot = [x as i32, y as i32];
             q.len += 1;
         }
-        Some(q)
+        true
     }
 }
 
@@ -170,70 +186,101 @@ struct Quantized {
 }
 
 impl Quantized {
+    const fn new() -> Self {
+        Self {
+            items: [[0; 2]; MAX_NEIGHBOURS],
+            len: 0,
+        }
+    }
+
     /// Index of the candidate, of the first `count`, whose coarse distance to its
     /// nearest neighbour, capped at [`cap_d2`]`(m)`, is largest; among several at the
     /// cap the one nearest the box's centre, else the first.
     fn farthest(&self, lattice: &Lattice, count: u32, m: u32) -> u32 {
-        const LANES: usize = BLUE_NOISE_CANDIDATES as usize;
-        // Interleaved coarse coordinates `x0, y0, x1, y1, ...`: with `i16` lanes the
-        // squared distance is one multiply-add of pairs (x86's `pmaddwd`).
-        // Only the first `count` lanes are used (50 each when two sub-quadrants share).
-        let n = (count as usize).min(LANES);
-        let mut c = [0i16; 2 * LANES];
-        let c = c.get_mut(..2 * n).unwrap_or_default();
-        // `CENTRE_SPAN` less the squared distance to the box's centre, in doubled
-        // coarse units (coordinates `0..2^QUANT_BITS`, the centre `2^QUANT_BITS - 1`
-        // doubled): at least `2^11 - 2·31² = 126`, so positive.
-        const CENTRE_SPAN: i16 = 1 << 11;
-        let mid = (1i16 << QUANT_BITS) - 1;
-        let mut near_centre = [0i16; LANES];
-        let near_centre = near_centre.get_mut(..n).unwrap_or_default();
-        // `Lattice::fraction(k)` by running sums (the same values, without multiplies).
-        let [mut fx, mut fy] = lattice.fraction(0);
-        for (xy, nc) in c.chunks_exact_mut(2).zip(near_centre.iter_mut()) {
-            let (x, y) = (fx >> (32 - QUANT_BITS), fy >> (32 - QUANT_BITS));
-            xy[0] = x as i16;
-            xy[1] = y as i16;
-            let (x, y) = (2 * x as i16 - mid, 2 * y as i16 - mid);
-            *nc = CENTRE_SPAN - (x * x + y * y);
-            fx = fx.wrapping_add(lattice.step);
-            fy = fy.wrapping_add(GOLDEN_STEP);
+        // Fixed lane counts, so that every loop below is whole vectors: the two counts
+        // that `place_blue` uses (100 for one cell, 50 each for two), else 100 lanes
+        // with the ones past `count` left out of the pick.
+        const FULL: usize = BLUE_NOISE_CANDIDATES as usize;
+        match count {
+            BLUE_NOISE_CANDIDATES => self.farthest_in::<FULL>(lattice, FULL, m),
+            c if c == BLUE_NOISE_CANDIDATES / 2 => {
+                self.farthest_in::<{ FULL / 2 }>(lattice, FULL / 2, m)
+            }
+            c => self.farthest_in::<FULL>(lattice, (c as usize).min(FULL), m),
         }
-        let mut d2 = [i32::MAX; LANES];
-        let d2 = d2.get_mut(..n).unwrap_or_default();
-        // In range by the invariant: |q| <= 2^14.
-        let coarse = |xy: &[i16], [qx, qy]: [i32; 2]| {
-            let dx = i32::from(xy[0].wrapping_sub(qx as i16));
-            let dy = i32::from(xy[1].wrapping_sub(qy as i16));
+    }
+
+    /// [`Self::farthest`] on `L` lanes, of which the first `n` are candidates.
+    fn farthest_in<const L: usize>(&self, lattice: &Lattice, n: usize, m: u32) -> u32 {
+        // Coarse coordinates of candidate `k`: `Lattice::fraction(k)` in units of
+        // `2^-QUANT_BITS` of the box (the same wrapping sums, by lane index rather than
+        // by running sums, so that they vectorize).
+        let mut xs = [0i16; L];
+        let mut ys = [0i16; L];
+        let [sx, sy] = lattice.shift;
+        for (k, (x, y)) in (0u32..).zip(xs.iter_mut().zip(ys.iter_mut())) {
+            *x = (sx.wrapping_add(k.wrapping_mul(lattice.step)) >> (32 - QUANT_BITS)) as i16;
+            *y = (sy.wrapping_add(k.wrapping_mul(GOLDEN_STEP)) >> (32 - QUANT_BITS)) as i16;
+        }
+        // In range by the invariant: |q| <= 2^14, so `x - q` fits an `i16` and its
+        // square an `i32`.
+        let coarse = |x: i16, y: i16, [qx, qy]: [i32; 2]| {
+            let dx = i32::from(x.wrapping_sub(qx as i16));
+            let dy = i32::from(y.wrapping_sub(qy as i16));
             dx * dx + dy * dy
         };
-        let mut near = self.items.iter().take(self.len);
-        // The first point sets the distances, the others lower them.
-        if let Some(&q) = near.next() {
-            for (d, xy) in d2.iter_mut().zip(c.chunks_exact(2)) {
-                *d = coarse(xy, q);
-            }
-        }
-        for &q in near {
-            for (d, xy) in d2.iter_mut().zip(c.chunks_exact(2)) {
-                *d = (*d).min(coarse(xy, q));
+        let mut d2 = [i32::MAX; L];
+        for &q in self.items.iter().take(self.len) {
+            for ((d, &x), &y) in d2.iter_mut().zip(&xs).zip(&ys) {
+                *d = (*d).min(coarse(x, y, q));
             }
         }
         // [`cap_d2`] in coarse units: `2^(60 - m)` over the unit squared,
         // `2^(2·(32 - m - QUANT_BITS))`, is `2^(m + 2·QUANT_BITS - 4)`, exact, and at
         // most 2^22 for m <= 16.
         let cap = 1i32 << (m + 2 * QUANT_BITS - 4).min(22);
+        // `CENTRE_SPAN` less the squared distance to the box's centre, in doubled
+        // coarse units (coordinates `0..2^QUANT_BITS`, the centre `2^QUANT_BITS - 1`
+        // doubled): at least `2^11 - 2·31² = 126`, so positive.
+        const CENTRE_SPAN: i16 = 1 << 11;
+        let mid = (1i16 << QUANT_BITS) - 1;
+        let mut near_centre = [0i16; L];
+        for ((nc, &x), &y) in near_centre.iter_mut().zip(&xs).zip(&ys) {
+            let (cx, cy) = (2 * x - mid, 2 * y - mid);
+            *nc = CENTRE_SPAN - (cx * cx + cy * cy);
+        }
         // One key per candidate, branch-free: below the cap the coarse distance; at or
         // over it `cap + near_centre` (`near_centre` in `1..=CENTRE_SPAN`). So every
         // capped key is above every uncapped one, the capped ones rank by nearness to
         // the centre, and the first maximum is the pick (tested against a plain scan).
-        // At most `2^22 + 2^11`: no overflow.
-        for (d, &nc) in d2.iter_mut().zip(near_centre.iter()) {
+        // At most `2^22 + 2^11`: no overflow. Lanes past `n` get -1 and are never
+        // picked.
+        for (d, &nc) in d2.iter_mut().zip(&near_centre) {
             *d = if *d >= cap { cap + i32::from(nc) } else { *d };
+        }
+        for d in d2.iter_mut().skip(n) {
+            *d = -1;
         }
         let max = d2.iter().copied().max().unwrap_or(0);
         d2.iter().position(|&d| d == max).unwrap_or(0) as u32
     }
+}
+
+/// The squared distance beyond which an earlier point cannot change the capped search
+/// of a box at level `m`: the cap's radius (rounded up to `2^(30 - floor(m/2))`) plus
+/// two coarse units (a coarse distance is within `sqrt(2)` units of the exact one), so a
+/// point that far from every point of the box is at or over the cap for every
+/// candidate, coarse or exact. `u64::MAX` (no pruning) outside `8..=14`: below, the
+/// boxes are large and few; at 65,536 points the coarse grid's range is only a few
+/// cells, and pruning could let a box take the coarse path where the full gather took
+/// the exact one.
+const fn prune_d2(m: u32) -> u64 {
+    if m < 8 || m > 14 {
+        return u64::MAX;
+    }
+    let radius = 1u64 << (30 - m / 2);
+    let r = radius + 2 * (1 << (32 - m - QUANT_BITS));
+    r * r
 }
 
 /// The cap on a candidate's squared nearest-neighbour distance during the doubling
@@ -276,7 +323,7 @@ mod tests {
         let mut scratch = [0u32; scratch_words(COUNT, Variant::Pmj02Bn)];
         let mut it = Pmj02Iter::new(&mut out, &mut scratch, Variant::Pmj02Bn, 11).unwrap();
         let mut probe = Pcg32::from_seed(17);
-        let (mut coarse_cases, mut fallbacks) = (0, 0);
+        let (mut coarse_cases, mut fallbacks, mut pruned_cases) = (0, 0, 0);
         for j in 0..COUNT {
             it.next().unwrap();
             if j < 1 || j % 5 != 1 {
@@ -288,7 +335,7 @@ mod tests {
                 within(probe.next_below(1 << m), m, 0),
             ];
             let mut near = Neighbours::new();
-            if !it.neighbours(origin, m, &mut near) {
+            if !it.neighbours(origin, m, &mut near, u64::MAX) {
                 fallbacks += 1;
                 continue;
             }
@@ -323,8 +370,23 @@ mod tests {
                     picked >= best - 2.0 * 2f64.sqrt() * unit,
                     "after point {j}: {picked} vs {best}"
                 );
+                // The pruned gather of `place_blue` gives the same pick, and the same
+                // capped exact distance of the winner, as the full one.
+                let mut pruned = Neighbours::new();
+                if it.neighbours(origin, m, &mut pruned, prune_d2(m))
+                    && let Some(p) = pruned.quantized(m)
+                {
+                    pruned_cases += 1;
+                    let k = q.farthest(&lattice, BLUE_NOISE_CANDIDATES, m);
+                    assert_eq!(p.farthest(&lattice, BLUE_NOISE_CANDIDATES, m), k);
+                    let off = lattice.offset(k, m);
+                    let capped = |n: &Neighbours| n.nearest_d2(off, 0).min(cap_d2(m));
+                    assert_eq!(capped(&pruned), capped(&near), "after point {j}");
+                    assert!(pruned.len <= near.len);
+                }
             }
         }
+        assert!(pruned_cases > 500, "{pruned_cases} pruned cases");
         // The coarse path is the common one; the grid fallback is rare.
         assert!(coarse_cases > 600, "{coarse_cases} coarse cases");
         assert!(fallbacks < 10, "{fallbacks} fallbacks");

@@ -32,7 +32,9 @@ impl Pmj02Iter<'_> {
     /// The earlier points that can be the nearest neighbour of some point of the box
     /// `[origin, origin + 2^(32-m))²` (toroidal), relative to `origin`, into `near`;
     /// `false` if more than [`Neighbours`] holds (the caller then searches the grid per
-    /// candidate).
+    /// candidate). With `within < u64::MAX`, points farther than `within` (squared)
+    /// from every point of the box are left out too, and the rings stop there (the
+    /// capped search's shortcut: see `place_blue`).
     ///
     /// Rings of grid cells are visited outwards from the box's cell. Every gathered
     /// point `q` gives an upper bound on the nearest distance of *every* box point (its
@@ -40,7 +42,13 @@ impl Pmj02Iter<'_> {
     /// ring is at least that far (`r` cells plus the box's margin inside its cell), and
     /// a point whose distance to the box exceeds the bound is dropped: it is never the
     /// nearest.
-    pub(super) fn neighbours(&self, origin: [u32; 2], m: u32, near: &mut Neighbours) -> bool {
+    pub(super) fn neighbours(
+        &self,
+        origin: [u32; 2],
+        m: u32,
+        near: &mut Neighbours,
+        within: u64,
+    ) -> bool {
         let g = grid_bits(m);
         let dim = 1u32 << g;
         let mask = dim - 1;
@@ -59,7 +67,7 @@ impl Pmj02Iter<'_> {
             })
             .min()
             .unwrap_or(0);
-        let mut bound = u64::MAX;
+        let mut bound = within;
         // Rings 0..=dim/2 reach every cell of the torus. Ring r: the rows -r and r in
         // full, the sides only in the rows between (offsets as wrapping u32).
         for r in 0..=dim / 2 {
