@@ -8,6 +8,7 @@ use trisample::generators::radical_inverse::VanDerCorput4;
 use trisample::generators::sobol::Sobol02;
 use trisample::generators::{GeneratorError, Sequence};
 use trisample::light_choice::{Choice, TwoDimensionalSamples, choose};
+use trisample::light_sampling::{Strategy, TriangleLightSampler, bilinear_pdf};
 use trisample::spherical::{SphericalTriangle, SphericalTriangleError};
 use trisample::triangle::mapping::BasuOwen;
 use trisample::{Barycentric, FixedTriangle, Triangle, TriangleError, basu_owen};
@@ -158,8 +159,42 @@ fn run(op: &str, args: &[&str]) -> Result<Outcome, NotApplicable> {
                 _ => "undocumented",
             })
         }
+        "bilinear_pdf" => {
+            let &[x, y, w0, w1, w2, w3] = f32s(args)?.as_slice() else {
+                return Err(NotApplicable);
+            };
+            Outcome::Value(bilinear_pdf([x, y], [w0, w1, w2, w3]).into())
+        }
+        "light_strategy" => {
+            let s = light_sampler(&f32s(args)?)?;
+            Outcome::Choice(match s.strategy() {
+                Strategy::Area => "area",
+                Strategy::Spherical => "spherical",
+                Strategy::None => "none",
+                _ => "undocumented",
+            })
+        }
+        "light_pdf" => {
+            let v = f32s(args)?;
+            let (Some(scene), Some(&[dx, dy, dz])) = (v.get(..15), v.get(15..)) else {
+                return Err(NotApplicable);
+            };
+            Outcome::Value(light_sampler(scene)?.pdf([dx, dy, dz]).into())
+        }
         other => panic!("cases.txt: unknown op {other}"),
     })
+}
+
+/// The sampler of a light (9 floats), a receiver (3) and its normal (3).
+fn light_sampler(v: &[f32]) -> Result<TriangleLightSampler, NotApplicable> {
+    if v.len() != 15 {
+        return Err(NotApplicable);
+    }
+    Ok(TriangleLightSampler::new(
+        vertices(&v[..9]),
+        [v[9], v[10], v[11]],
+        [v[12], v[13], v[14]],
+    ))
 }
 
 fn expected(expect: &str) -> (Outcome, f64) {
@@ -219,9 +254,9 @@ fn every_case_the_crate_can_express_gives_the_tabled_outcome() {
         failures.join("\n")
     );
     // Every op of the table has a Rust form: the suite cannot pass by skipping.
-    assert_eq!(ops_run.len(), 10, "ops run: {ops_run:?}");
+    assert_eq!(ops_run.len(), 13, "ops run: {ops_run:?}");
     assert!(
-        applied >= 55,
+        applied >= 101,
         "only {applied} cases applied ({not_applicable} not applicable)"
     );
     println!("contract: {applied} applied, {not_applicable} not applicable (types)");

@@ -416,6 +416,9 @@ fn run_case(c: &Case) -> Ran {
             Ran::NotApplicable("the tool has no world-space triangle command")
         }
         "light_choice" => Ran::NotApplicable("the tool has no light_choice command"),
+        "bilinear_pdf" | "light_strategy" | "light_pdf" => {
+            Ran::NotApplicable("the tool has no light-sampling command")
+        }
         _ => Ran::NotApplicable("an op the tool does not have"),
     }
 }

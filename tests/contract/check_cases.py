@@ -10,6 +10,10 @@ Nothing here calls the crate. The references:
   (underflow to 0, overflow to inf);
 - solid angles: Van Oosterom and Strackee's formula in f64;
 - light_choice: the documented rule with exact rational comparisons of squares;
+- light sampling: pbrt-v4's published formulas (BilinearPDF; the solid-angle gates
+  3e-4 and 6.22 sr on Van Oosterom and Strackee's solid angle in f64; the area density
+  r^2 / (A |cos|) at the ray's hit point), with exact rational tests for degenerate
+  lights and receivers on the light's plane;
 - generators: the count asked for, or the documented error for counts outside the domain.
 
 Usage: check_cases.py [--write] [cases.txt]. Without --write it exits 1 on the first
@@ -165,6 +169,98 @@ def light_choice(args):
     return ("choice", "basu-owen" if wide or cut else "square-root")
 
 
+F32_MAX = struct.unpack("f", bytes.fromhex("ffff7f7f"))[0]
+MIN_SPHERICAL, MAX_SPHERICAL = 3e-4, 6.22
+
+
+def bilinear_pdf(args):
+    """pbrt-v4's BilinearPDF with the crate's documented clamps: weights to [0, f32::MAX]
+    (negative and NaN to 0), 0 outside [0, 1]^2 or for NaN, 1 when every weight is 0;
+    exact in rationals, rounded to f32."""
+    v = [f32(t) for t in args]
+    x, y, *w = v
+    w = [0.0 if math.isnan(c) or c < 0 else min(c, F32_MAX) for c in w]
+    if math.isnan(x) or math.isnan(y) or not (0 <= x <= 1 and 0 <= y <= 1):
+        return ("value", 0.0, Fraction(0))
+    w = [Fraction(c) for c in w]
+    total = sum(w)
+    if total == 0:
+        return ("value", 1.0, Fraction(1))
+    x, y = Fraction(x), Fraction(y)
+    bilerp = (1 - x) * (1 - y) * w[0] + x * (1 - y) * w[1] + (1 - x) * y * w[2] + x * y * w[3]
+    exact = 4 * bilerp / total
+    return ("value", round_f32(exact), exact)
+
+
+def light_geometry(v):
+    """(light vertices, receiver, normal) as Fractions, or None for a non-finite input."""
+    if not all(math.isfinite(x) for x in v):
+        return None
+    q = [Fraction(x) for x in v]
+    return [q[0:3], q[3:6], q[6:9]], q[9:12], q[12:15]
+
+
+def light_strategy_of(v):
+    """The gates of pbrt-v4's Triangle::Sample: 'none', 'area' or 'spherical', and the
+    solid angle (f64) for the last two."""
+    g = light_geometry(v)
+    if g is None:
+        return ("none", None)
+    (a, b, c), x, _ = g
+    n = cross([b[i] - a[i] for i in range(3)], [c[i] - a[i] for i in range(3)])
+    if all(t == 0 for t in n):
+        return ("none", None)  # degenerate light
+    if sum(n[i] * (x[i] - a[i]) for i in range(3)) == 0:
+        return ("none", None)  # the receiver on the light's plane
+    dirs = []
+    for p in (a, b, c):
+        d = [float(p[i] - x[i]) for i in range(3)]
+        length = math.sqrt(sum(t * t for t in d))
+        dirs.append([t / length for t in d])
+    da, db, dc = dirs
+    dot = lambda p, q: sum(s * t for s, t in zip(p, q))  # noqa: E731
+    omega = abs(2 * math.atan2(dot(da, cross(db, dc)), 1 + dot(da, db) + dot(db, dc) + dot(dc, da)))
+    # A case this close to a gate would test rounding, not the rule: keep the table clear.
+    for gate in (MIN_SPHERICAL, MAX_SPHERICAL):
+        assert abs(omega - gate) > 1e-3 * gate, f"solid angle {omega} too close to a gate"
+    return ("spherical" if MIN_SPHERICAL <= omega <= MAX_SPHERICAL else "area", omega)
+
+
+def light_strategy(args):
+    return ("choice", light_strategy_of([f32(t) for t in args])[0])
+
+
+def light_pdf(args):
+    """pbrt-v4's Triangle::PDF(ctx, wi) for the cases the table has: 0 for no strategy, a
+    zero or non-finite direction or a ray that misses; r^2 / (A |cos|) by area; 1 / Omega
+    by solid angle with a zero normal (no warp). Cases with a warp are the Rust tests'."""
+    v = [f32(t) for t in args]
+    strategy, omega = light_strategy_of(v[:15])
+    d = v[15:18]
+    zero = ("value", 0.0, Fraction(0))
+    if strategy == "none" or not all(math.isfinite(t) for t in d) or all(t == 0 for t in d):
+        return zero
+    (a, b, c), x, normal = light_geometry(v[:15])
+    d = [Fraction(t) for t in d]
+    pa, pb, pc = ([p[i] - x[i] for i in range(3)] for p in (a, b, c))
+    s = [sum(d[i] * m[i] for i in range(3)) for m in (cross(pb, pc), cross(pc, pa), cross(pa, pb))]
+    n = cross([b[i] - a[i] for i in range(3)], [c[i] - a[i] for i in range(3)])
+    denom = sum(n[i] * d[i] for i in range(3))
+    if not (all(t >= 0 for t in s) or all(t <= 0 for t in s)) or denom == 0:
+        return zero
+    t = sum(n[i] * pa[i] for i in range(3)) / denom  # hit point x + t·d
+    if t <= 0:
+        return zero
+    if strategy == "area":
+        d2 = sum(u * u for u in d)
+        r2 = t * t * d2
+        # |cos| = |n·d| / (|n| |d|), A = |n| / 2: r^2 / (A |cos|) = 2 r^2 |d| / |n·d|
+        exact = 2 * r2 * sqrt_fraction(d2) / abs(denom)
+        return ("value", round_f32(exact), exact)
+    assert all(t == 0 for t in normal), "the table's spherical pdf cases have no warp"
+    return ("value", round_f32(Fraction(1 / omega)), Fraction(1 / omega))
+
+
 def count_op(limit_ok):
     def f(args):
         n = parse_int(args[0]) if len(args) == 1 else None
@@ -216,6 +312,9 @@ OPS = {
     "sobol02": count_op(lambda n: ("count", n) if n <= U32 else ("error", "index_overflow")),
     "pmj02": count_op(pmj_count),
     "light_choice": light_choice,
+    "bilinear_pdf": bilinear_pdf,
+    "light_strategy": light_strategy,
+    "light_pdf": light_pdf,
 }
 
 

@@ -382,7 +382,7 @@ static const struct {
 static int applied_by_op[NOPS];
 
 /* The ops of the table that the C API does not have: skipped and counted. */
-static const char *const ABSENT[] = {"light_choice"};
+static const char *const ABSENT[] = {"light_choice", "bilinear_pdf", "light_strategy", "light_pdf"};
 
 static const struct {
   const char *name;

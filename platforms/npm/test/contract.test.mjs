@@ -84,6 +84,9 @@ const OPS = {
 const ABSENT = {
   fixed_triangle_area: 'npm has no fixed-point (i32) triangle',
   light_choice: 'npm has no light_choice',
+  bilinear_pdf: 'npm has no light sampling',
+  light_strategy: 'npm has no light sampling',
+  light_pdf: 'npm has no light sampling',
 };
 
 function check(c) {

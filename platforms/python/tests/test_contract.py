@@ -66,6 +66,9 @@ ABSENT = {
     "fixed_triangle_area": "no fixed-point (i32) triangle in the package",
     "spherical_solid_angle": "no spherical triangles in the package",
     "light_choice": "no light_choice in the package",
+    "bilinear_pdf": "no light sampling in the package",
+    "light_strategy": "no light sampling in the package",
+    "light_pdf": "no light sampling in the package",
 }
 
 

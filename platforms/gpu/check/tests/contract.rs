@@ -8,7 +8,7 @@
 //!   `trisample_basu_owen_invert(b)`: `error not_a_point` when the words are no point.
 //!   Fewer or more than three words, or a token no `u32` holds: not applicable.
 //! - every other op (areas, spherical triangles, counts of generated points,
-//!   light_choice): not applicable, the library has no such function.
+//!   light_choice, light sampling): not applicable, the library has no such function.
 
 use trisample_gpu_check::{Gpu, check_kernel_wgsl, generate, op, request, run_requests};
 
