@@ -52,10 +52,10 @@
 //!    once, by rings of the sub-quadrant grid (at most one point per cell) until the
 //!    ring is farther than the best upper bound, dropping every point farther from the
 //!    box than that bound (on average one point survives at 4,096 points); in the
-//!    doublings ending at 2^8 to 2^14 points the bound starts at the cap's radius plus the coarse grid's error
-//!    (a point farther than that changes no capped score), so the rings stop after
-//!    the box's own cell and the 8 around it (the same points: see the private
-//!    `prune_d2`);
+//!    doublings ending at 2^8 to 2^14 points the bound starts at the cap's radius
+//!    plus the coarse grid's error (a point farther than that changes no capped
+//!    score), so the rings stop after the box's own cell and the 8 around it (the
+//!    same points: see the private `prune_d2`);
 //! 2. the candidates are a Fibonacci-style rank-1 lattice (`k / c`, `k·φ`) in the box
 //!    under a random toroidal shift, so they cover it evenly;
 //! 3. their distances are computed all at once on a `32 × 32` grid of the box in
