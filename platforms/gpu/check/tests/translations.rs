@@ -101,6 +101,31 @@ fn golden_vectors_through_the_shipped_spirv() {
 /// The committed tests/golden/vectors.txt (the crate's records that every surface
 /// compares with), parsed and run through the WGSL self-check kernel: every line of a
 /// family the GPU has.
+/// The golden families the GPU translation does not have (skipped by name, so that a
+/// new family fails the test until it is run or listed here).
+const NOT_ON_THE_GPU: [&str; 20] = [
+    "basu_owen::sample_64",
+    "basu_owen::invert_64",
+    "basu_owen::sample_f32",
+    "basu_owen::invert_f32",
+    "random::Pcg32::new",
+    "random::Pcg32::from_seed",
+    "spherical::solid_angle",
+    "spherical::sample",
+    "spherical::invert",
+    "spherical::sample_basu_owen",
+    "spherical::fast::solid_angle",
+    "spherical::fast::sample",
+    "spherical::fast::invert",
+    "spherical::fast::sample_basu_owen",
+    "mesh::table",
+    "mesh::sample",
+    "mesh::apportion",
+    "mesh::table_i32",
+    "mesh::sample_i32",
+    "mesh::apportion_i32",
+];
+
 #[test]
 fn the_committed_golden_file_through_wgsl() {
     use trisample_gpu_check::{op, request};
@@ -136,7 +161,8 @@ fn the_committed_golden_file_through_wgsl() {
             "sobol::sobol02" => op::SOBOL02,
             "random::hash32" => op::HASH32,
             "random::hash32_pair" => op::HASH32_PAIR,
-            _ => continue,
+            other if NOT_ON_THE_GPU.contains(&other) => continue,
+            other => panic!("vectors.txt: family {other} is neither run nor listed in NOT_ON_THE_GPU"),
         };
         cases.push((line, request(o, &i), words(output)));
     }
