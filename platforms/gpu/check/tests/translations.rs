@@ -162,7 +162,9 @@ fn the_committed_golden_file_through_wgsl() {
             "random::hash32" => op::HASH32,
             "random::hash32_pair" => op::HASH32_PAIR,
             other if NOT_ON_THE_GPU.contains(&other) => continue,
-            other => panic!("vectors.txt: family {other} is neither run nor listed in NOT_ON_THE_GPU"),
+            other => {
+                panic!("vectors.txt: family {other} is neither run nor listed in NOT_ON_THE_GPU")
+            }
         };
         cases.push((line, request(o, &i), words(output)));
     }
