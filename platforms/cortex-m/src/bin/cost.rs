@@ -74,6 +74,26 @@ fn main() -> ! {
         ]));
     });
     report("spherical_invert_octant", t);
+    // The same octant on the f64 path (`new_precise`): what `new` gave before the fast
+    // path, and the cheaper inverse (the fast path's inverse rebuilds this setup).
+    let precise =
+        SphericalTriangle::new_precise([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+            .unwrap();
+    let t = ticks(&p.SYST, &mut |u| {
+        black_box(precise.sample([
+            (u >> 8) as f32 / 16_777_216.0,
+            (u & 0xff_ffff) as f32 / 16_777_216.0,
+        ]));
+    });
+    report("spherical_sample_octant_precise", t);
+    let t = ticks(&p.SYST, &mut |u| {
+        black_box(precise.invert([
+            1.0,
+            (u >> 16) as f32 / 65536.0,
+            (u & 0xffff) as f32 / 65536.0,
+        ]));
+    });
+    report("spherical_invert_octant_precise", t);
     // Issue 16's near-hemisphere finding (2π - Ω = 1.6e-7: Arvo's map in f64).
     let near = SphericalTriangle::new([
         [33.0, 112.0, -4.0],
