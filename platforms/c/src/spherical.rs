@@ -30,35 +30,22 @@ pub struct trisample_spherical_triangle {
     pub c: [f32; 3],
 }
 
-/// Builds the library's triangle: `TRISAMPLE_ERROR_NON_FINITE` or
+/// The library's constructor a function uses: `SphericalTriangle::new` (the `f32` fast
+/// path where it applies) or, for the `trisample_spherical_*_precise` functions,
+/// `SphericalTriangle::new_precise` (the `f64` path for every triangle). Each pair of C
+/// functions shares one body below, which takes the constructor.
+type New = fn([[f32; 3]; 3]) -> Result<SphericalTriangle, SphericalTriangleError>;
+const FAST: New = SphericalTriangle::new;
+const PRECISE: New = SphericalTriangle::new_precise;
+
+/// Builds the library's triangle with `new`: `TRISAMPLE_ERROR_NON_FINITE` or
 /// `TRISAMPLE_ERROR_ZERO_LENGTH` for bad vertices.
 ///
 /// # Safety
 /// `t` is NULL or points to a readable `trisample_spherical_triangle`.
-unsafe fn spherical(
-    t: *const trisample_spherical_triangle,
-) -> Result<SphericalTriangle, trisample_status> {
-    // SAFETY: C contract.
-    unsafe { build(t, SphericalTriangle::new) }
-}
-
-/// As [`spherical`], on the `f64` path (`SphericalTriangle::new_precise`): the
-/// `trisample_spherical_*_precise` functions.
-///
-/// # Safety
-/// As [`spherical`].
-unsafe fn spherical_precise(
-    t: *const trisample_spherical_triangle,
-) -> Result<SphericalTriangle, trisample_status> {
-    // SAFETY: C contract.
-    unsafe { build(t, SphericalTriangle::new_precise) }
-}
-
-/// # Safety
-/// As [`spherical`].
 unsafe fn build(
     t: *const trisample_spherical_triangle,
-    new: fn([[f32; 3]; 3]) -> Result<SphericalTriangle, SphericalTriangleError>,
+    new: New,
 ) -> Result<SphericalTriangle, trisample_status> {
     // SAFETY: C contract.
     let t = unsafe { get(t) }?;
@@ -67,6 +54,167 @@ unsafe fn build(
         SphericalTriangleError::ZeroLength => TRISAMPLE_ERROR_ZERO_LENGTH,
         _ => TRISAMPLE_ERROR_INVALID_ARGUMENT,
     })
+}
+
+// The shared bodies, one per function pair; `new` is `FAST` or `PRECISE`.
+
+/// # Safety
+/// The exported functions' C contract.
+unsafe fn vertices(
+    new: New,
+    t: *const trisample_spherical_triangle,
+    out: *mut [[f32; 3]; 3],
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, build(t, new)?.vertices())
+    })())
+}
+
+/// # Safety
+/// The exported functions' C contract.
+unsafe fn solid_angle(new: New, t: *const trisample_spherical_triangle, out: *mut f32) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, build(t, new)?.solid_angle())
+    })())
+}
+
+/// # Safety
+/// The exported functions' C contract.
+unsafe fn hemisphere_deficit(
+    new: New,
+    t: *const trisample_spherical_triangle,
+    out: *mut f64,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, build(t, new)?.hemisphere_deficit())
+    })())
+}
+
+/// # Safety
+/// The exported functions' C contract.
+unsafe fn pdf(
+    new: New,
+    t: *const trisample_spherical_triangle,
+    w: *const [f32; 3],
+    out: *mut f32,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, w, out)?;
+        put(out, build(t, new)?.pdf(get(w)?))
+    })())
+}
+
+/// # Safety
+/// The exported functions' C contract.
+unsafe fn sample(
+    new: New,
+    t: *const trisample_spherical_triangle,
+    u: [f32; 2],
+    out: *mut [f32; 3],
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, build(t, new)?.sample(u))
+    })())
+}
+
+/// # Safety
+/// The exported functions' C contract.
+unsafe fn invert(
+    new: New,
+    t: *const trisample_spherical_triangle,
+    w: *const [f32; 3],
+    out: *mut [f32; 2],
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, w, out)?;
+        put(out, build(t, new)?.invert(get(w)?))
+    })())
+}
+
+/// # Safety
+/// The exported functions' C contract.
+unsafe fn sample_basu_owen(
+    new: New,
+    t: *const trisample_spherical_triangle,
+    u: u32,
+    out: *mut [f32; 3],
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, out)?;
+        put(out, build(t, new)?.sample_basu_owen(u))
+    })())
+}
+
+/// # Safety
+/// The exported functions' C contract.
+unsafe fn invert_basu_owen(
+    new: New,
+    t: *const trisample_spherical_triangle,
+    w: *const [f32; 3],
+    out: *mut u32,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        pointers!(t, w, out)?;
+        put(out, build(t, new)?.invert_basu_owen(get(w)?))
+    })())
+}
+
+/// # Safety
+/// The exported functions' C contract.
+unsafe fn sample_slice(
+    new: New,
+    t: *const trisample_spherical_triangle,
+    u: *const f32,
+    n: usize,
+    out: *mut f32,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        checks(
+            &[
+                Arg::one(t),
+                Arg::n(u.cast::<[f32; 2]>(), n),
+                Arg::n(out.cast::<[f32; 3]>(), n),
+            ],
+            &[(1, 2)],
+        )?;
+        let t = build(t, new)?;
+        map(u.cast::<[f32; 2]>(), n, out.cast::<[f32; 3]>(), |u| {
+            t.sample(u)
+        })
+    })())
+}
+
+/// # Safety
+/// The exported functions' C contract.
+unsafe fn sample_basu_owen_slice(
+    new: New,
+    t: *const trisample_spherical_triangle,
+    u: *const u32,
+    n: usize,
+    out: *mut f32,
+) -> c_int {
+    // SAFETY: C contract.
+    status((|| unsafe {
+        checks(
+            &[Arg::one(t), Arg::n(u, n), Arg::n(out.cast::<[f32; 3]>(), n)],
+            &[(1, 2)],
+        )?;
+        let t = build(t, new)?;
+        map(u, n, out.cast::<[f32; 3]>(), |u| t.sample_basu_owen(u))
+    })())
 }
 
 /// `out[0..3]` = the unit vertices `a, b, c` (normalized, rounded to `f32`: the
@@ -79,10 +227,7 @@ pub unsafe extern "C" fn trisample_spherical_vertices(
     out: *mut [[f32; 3]; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, out)?;
-        put(out, spherical(t)?.vertices())
-    })())
+    unsafe { vertices(FAST, t, out) }
 }
 
 /// `*out` = the solid angle in steradians, in `[0, 2π)` (0 when degenerate).
@@ -92,10 +237,7 @@ pub unsafe extern "C" fn trisample_spherical_solid_angle(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, out)?;
-        put(out, spherical(t)?.solid_angle())
-    })())
+    unsafe { solid_angle(FAST, t, out) }
 }
 
 /// `*out` = `2π - Ω` in `f64`, computed without cancellation (`2π` when degenerate).
@@ -105,10 +247,7 @@ pub unsafe extern "C" fn trisample_spherical_hemisphere_deficit(
     out: *mut f64,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, out)?;
-        put(out, spherical(t)?.hemisphere_deficit())
-    })())
+    unsafe { hemisphere_deficit(FAST, t, out) }
 }
 
 /// `*out` = 1 when the triangle is degenerate (on one great circle, or two vertices
@@ -121,7 +260,7 @@ pub unsafe extern "C" fn trisample_spherical_is_degenerate(
     // SAFETY: C contract.
     status((|| unsafe {
         pointers!(t, out)?;
-        put(out, c_int::from(spherical(t)?.is_degenerate()))
+        put(out, c_int::from(build(t, FAST)?.is_degenerate()))
     })())
 }
 
@@ -137,7 +276,7 @@ pub unsafe extern "C" fn trisample_spherical_uses_f32_fast_path(
     // SAFETY: C contract.
     status((|| unsafe {
         pointers!(t, out)?;
-        put(out, c_int::from(spherical(t)?.uses_f32_fast_path()))
+        put(out, c_int::from(build(t, FAST)?.uses_f32_fast_path()))
     })())
 }
 
@@ -151,10 +290,7 @@ pub unsafe extern "C" fn trisample_spherical_pdf(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, w, out)?;
-        put(out, spherical(t)?.pdf(get(w)?))
-    })())
+    unsafe { pdf(FAST, t, w, out) }
 }
 
 /// `out[0..3]` = the unit direction of the sample `(u0, u1)` in `[0, 1)` (Arvo's map,
@@ -167,10 +303,7 @@ pub unsafe extern "C" fn trisample_spherical_sample(
     out: *mut [f32; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, out)?;
-        put(out, spherical(t)?.sample([u0, u1]))
-    })())
+    unsafe { sample(FAST, t, [u0, u1], out) }
 }
 
 /// `out[0..2]` = the sample whose image is the direction `w` (the inverse of
@@ -182,10 +315,7 @@ pub unsafe extern "C" fn trisample_spherical_invert(
     out: *mut [f32; 2],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, w, out)?;
-        put(out, spherical(t)?.invert(get(w)?))
-    })())
+    unsafe { invert(FAST, t, w, out) }
 }
 
 /// `out[0..3]` = the unit direction of the `u32` sample `u`: Basu–Owen point, then the
@@ -197,10 +327,7 @@ pub unsafe extern "C" fn trisample_spherical_sample_basu_owen(
     out: *mut [f32; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, out)?;
-        put(out, spherical(t)?.sample_basu_owen(u))
-    })())
+    unsafe { sample_basu_owen(FAST, t, u, out) }
 }
 
 /// `*out` = the `u32` sample whose cell contains the direction `w`.
@@ -211,10 +338,7 @@ pub unsafe extern "C" fn trisample_spherical_invert_basu_owen(
     out: *mut u32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, w, out)?;
-        put(out, spherical(t)?.invert_basu_owen(get(w)?))
-    })())
+    unsafe { invert_basu_owen(FAST, t, w, out) }
 }
 
 /// `out[3i..3i+3]` = `trisample_spherical_sample` of `(u[2i], u[2i+1])`, `i < n` (`2n`
@@ -227,20 +351,7 @@ pub unsafe extern "C" fn trisample_spherical_sample_slice(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        checks(
-            &[
-                Arg::one(t),
-                Arg::n(u.cast::<[f32; 2]>(), n),
-                Arg::n(out.cast::<[f32; 3]>(), n),
-            ],
-            &[(1, 2)],
-        )?;
-        let t = spherical(t)?;
-        map(u.cast::<[f32; 2]>(), n, out.cast::<[f32; 3]>(), |u| {
-            t.sample(u)
-        })
-    })())
+    unsafe { sample_slice(FAST, t, u, n, out) }
 }
 
 /// `out[3i..3i+3]` = `trisample_spherical_sample_basu_owen(u[i])`, `i < n`. Errors as
@@ -253,14 +364,7 @@ pub unsafe extern "C" fn trisample_spherical_sample_basu_owen_slice(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        checks(
-            &[Arg::one(t), Arg::n(u, n), Arg::n(out.cast::<[f32; 3]>(), n)],
-            &[(1, 2)],
-        )?;
-        let t = spherical(t)?;
-        map(u, n, out.cast::<[f32; 3]>(), |u| t.sample_basu_owen(u))
-    })())
+    unsafe { sample_basu_owen_slice(FAST, t, u, n, out) }
 }
 
 // The `f64` path (`SphericalTriangle::new_precise`): every function above but
@@ -275,10 +379,7 @@ pub unsafe extern "C" fn trisample_spherical_vertices_precise(
     out: *mut [[f32; 3]; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, out)?;
-        put(out, spherical_precise(t)?.vertices())
-    })())
+    unsafe { vertices(PRECISE, t, out) }
 }
 
 /// As `trisample_spherical_solid_angle`, on the `f64` path for every triangle (the crate's
@@ -290,10 +391,7 @@ pub unsafe extern "C" fn trisample_spherical_solid_angle_precise(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, out)?;
-        put(out, spherical_precise(t)?.solid_angle())
-    })())
+    unsafe { solid_angle(PRECISE, t, out) }
 }
 
 /// As `trisample_spherical_hemisphere_deficit`, on the `f64` path for every triangle (the crate's
@@ -305,10 +403,7 @@ pub unsafe extern "C" fn trisample_spherical_hemisphere_deficit_precise(
     out: *mut f64,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, out)?;
-        put(out, spherical_precise(t)?.hemisphere_deficit())
-    })())
+    unsafe { hemisphere_deficit(PRECISE, t, out) }
 }
 
 /// As `trisample_spherical_pdf`, on the `f64` path for every triangle (the crate's
@@ -321,10 +416,7 @@ pub unsafe extern "C" fn trisample_spherical_pdf_precise(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, w, out)?;
-        put(out, spherical_precise(t)?.pdf(get(w)?))
-    })())
+    unsafe { pdf(PRECISE, t, w, out) }
 }
 
 /// As `trisample_spherical_sample`, on the `f64` path for every triangle (the crate's
@@ -338,10 +430,7 @@ pub unsafe extern "C" fn trisample_spherical_sample_precise(
     out: *mut [f32; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, out)?;
-        put(out, spherical_precise(t)?.sample([u0, u1]))
-    })())
+    unsafe { sample(PRECISE, t, [u0, u1], out) }
 }
 
 /// As `trisample_spherical_invert`, on the `f64` path for every triangle (the crate's
@@ -354,10 +443,7 @@ pub unsafe extern "C" fn trisample_spherical_invert_precise(
     out: *mut [f32; 2],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, w, out)?;
-        put(out, spherical_precise(t)?.invert(get(w)?))
-    })())
+    unsafe { invert(PRECISE, t, w, out) }
 }
 
 /// As `trisample_spherical_sample_basu_owen`, on the `f64` path for every triangle (the crate's
@@ -370,10 +456,7 @@ pub unsafe extern "C" fn trisample_spherical_sample_basu_owen_precise(
     out: *mut [f32; 3],
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, out)?;
-        put(out, spherical_precise(t)?.sample_basu_owen(u))
-    })())
+    unsafe { sample_basu_owen(PRECISE, t, u, out) }
 }
 
 /// As `trisample_spherical_invert_basu_owen`, on the `f64` path for every triangle (the crate's
@@ -386,10 +469,7 @@ pub unsafe extern "C" fn trisample_spherical_invert_basu_owen_precise(
     out: *mut u32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        pointers!(t, w, out)?;
-        put(out, spherical_precise(t)?.invert_basu_owen(get(w)?))
-    })())
+    unsafe { invert_basu_owen(PRECISE, t, w, out) }
 }
 
 /// As `trisample_spherical_sample_slice`, on the `f64` path for every triangle (the crate's
@@ -403,20 +483,7 @@ pub unsafe extern "C" fn trisample_spherical_sample_slice_precise(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        checks(
-            &[
-                Arg::one(t),
-                Arg::n(u.cast::<[f32; 2]>(), n),
-                Arg::n(out.cast::<[f32; 3]>(), n),
-            ],
-            &[(1, 2)],
-        )?;
-        let t = spherical_precise(t)?;
-        map(u.cast::<[f32; 2]>(), n, out.cast::<[f32; 3]>(), |u| {
-            t.sample(u)
-        })
-    })())
+    unsafe { sample_slice(PRECISE, t, u, n, out) }
 }
 
 /// As `trisample_spherical_sample_basu_owen_slice`, on the `f64` path for every triangle (the crate's
@@ -430,12 +497,5 @@ pub unsafe extern "C" fn trisample_spherical_sample_basu_owen_slice_precise(
     out: *mut f32,
 ) -> c_int {
     // SAFETY: C contract.
-    status((|| unsafe {
-        checks(
-            &[Arg::one(t), Arg::n(u, n), Arg::n(out.cast::<[f32; 3]>(), n)],
-            &[(1, 2)],
-        )?;
-        let t = spherical_precise(t)?;
-        map(u, n, out.cast::<[f32; 3]>(), |u| t.sample_basu_owen(u))
-    })())
+    unsafe { sample_basu_owen_slice(PRECISE, t, u, n, out) }
 }
