@@ -18,6 +18,23 @@ use trisample::spherical::SphericalTriangle;
 
 const N: u32 = 256;
 
+/// The 2-D sample of call `u` (24 bits per coordinate).
+fn square(u: u32) -> [f32; 2] {
+    [
+        (u >> 8) as f32 / 16_777_216.0,
+        (u & 0xff_ffff) as f32 / 16_777_216.0,
+    ]
+}
+
+/// A direction in the octant for call `u`, to invert.
+fn direction(u: u32) -> [f32; 3] {
+    [
+        1.0,
+        (u >> 16) as f32 / 65536.0,
+        (u & 0xffff) as f32 / 65536.0,
+    ]
+}
+
 fn ticks(syst: &SYST, f: &mut dyn FnMut(u32)) -> u32 {
     let start = SYST::get_current();
     for i in 0..N {
@@ -56,10 +73,7 @@ fn main() -> ! {
     let octant =
         SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]).unwrap();
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(octant.sample([
-            (u >> 8) as f32 / 16_777_216.0,
-            (u & 0xff_ffff) as f32 / 16_777_216.0,
-        ]));
+        black_box(octant.sample(square(u)));
     });
     report("spherical_sample_octant", t);
     let t = ticks(&p.SYST, &mut |u| {
@@ -67,11 +81,7 @@ fn main() -> ! {
     });
     report("spherical_sample_basu_owen_octant", t);
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(octant.invert([
-            1.0,
-            (u >> 16) as f32 / 65536.0,
-            (u & 0xffff) as f32 / 65536.0,
-        ]));
+        black_box(octant.invert(direction(u)));
     });
     report("spherical_invert_octant", t);
     // The same octant on the f64 path (`new_precise`): what `new` gave before the fast
@@ -80,18 +90,11 @@ fn main() -> ! {
         SphericalTriangle::new_precise([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
             .unwrap();
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(precise.sample([
-            (u >> 8) as f32 / 16_777_216.0,
-            (u & 0xff_ffff) as f32 / 16_777_216.0,
-        ]));
+        black_box(precise.sample(square(u)));
     });
     report("spherical_sample_octant_precise", t);
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(precise.invert([
-            1.0,
-            (u >> 16) as f32 / 65536.0,
-            (u & 0xffff) as f32 / 65536.0,
-        ]));
+        black_box(precise.invert(direction(u)));
     });
     report("spherical_invert_octant_precise", t);
     // Issue 16's near-hemisphere finding (2π - Ω = 1.6e-7: Arvo's map in f64).
@@ -102,10 +105,7 @@ fn main() -> ! {
     ])
     .unwrap();
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(near.sample([
-            (u >> 8) as f32 / 16_777_216.0,
-            (u & 0xff_ffff) as f32 / 16_777_216.0,
-        ]));
+        black_box(near.sample(square(u)));
     });
     report("spherical_sample_near_hemisphere", t);
     let t = ticks(&p.SYST, &mut |u| {
