@@ -39,7 +39,13 @@ impl Pmj02Iter<'_> {
             let lattice = Lattice::new([self.rng.next_u32(), self.rng.next_u32()], per_cell);
             // First only the points that can come within the cap (plus the coarse
             // grid's error) of the box; if the coarse grid does not cover those, the
-            // full gather, so that the exact path sees what it always saw.
+            // full gather, so that the exact path sees what it always saw. One case can
+            // pick differently from the unpruned search: no earlier point within the
+            // prune radius (every candidate at the cap: the centre wins) where the full
+            // gather would have failed and the uncapped exact path decided. No hashed
+            // point set has such a box (`pmj_timing -- --hash`); falling back to the full
+            // gather on an empty pruned set would rule it out, at 44% more instructions
+            // at 4,096 points (callgrind), since empty sets are common.
             let prune = prune_d2(m);
             let mut found = self.neighbours(origin, m, &mut gathered, prune);
             let mut coarse = found && gathered.quantize_into(m, &mut quantized);
