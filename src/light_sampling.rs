@@ -40,7 +40,10 @@
 //! # Computation and precision
 //!
 //! Inputs and outputs are `f32`; the geometry (directions, areas, distances, the plane)
-//! is computed in `f64` and the warp in `f64`, then rounded to `f32` once. The square
+//! is computed in `f64` and the warp in `f64`, then rounded to `f32` once. The spherical
+//! triangle is [`SphericalTriangle::new`]'s: for a well-conditioned one its solid angle
+//! and samples come from the `f32` fast path (within
+//! [`FAST_PATH_BOUND`](crate::spherical::FAST_PATH_BOUND)). The square
 //! point enters [`SphericalTriangle::sample`] as `f32` (24 bits), so the Basu–Owen
 //! form keeps its cells to about level 11 (4^11 samples per pixel), far beyond a
 //! renderer's sample counts. No allocation, no panic, no `unsafe`.

@@ -576,7 +576,8 @@ fn check_fast_against_precise(
         }
         "spherical::sample_basu_owen" => {
             // The fast path maps the square point's top 24 bits (the f64 path all 32,
-            // which near a vertex moves the sample by up to ~2^-12): against the f64
+            // which moves the golden samples by up to 8.8e-6 rad, at u = 0xffffffff near
+            // a vertex: docs/spherical-accuracy.md): against the f64
             // path's map of the same 24-bit square point. The square point comes from
             // `basu_owen::sample` and `low_distortion::invert`, whose golden lines are
             // checked above against the seed loop and Heitz's fold.

@@ -340,8 +340,9 @@ impl SphericalTriangle {
     /// the [`f32` fast path](self#the-f32-fast-path):
     /// [`uses_f32_fast_path`](Self::uses_f32_fast_path) is `false`, and every result of
     /// [`sample`](Self::sample), [`invert`](Self::invert),
-    /// [`sample_basu_owen`](Self::sample_basu_owen), [`solid_angle`](Self::solid_angle)
-    /// and [`pdf`](Self::pdf) is computed in `f64` and rounded to `f32` once, within
+    /// [`sample_basu_owen`](Self::sample_basu_owen) and [`solid_angle`](Self::solid_angle)
+    /// is computed in `f64` and rounded to `f32` once ([`pdf`](Self::pdf) is `1/Ω` of
+    /// that rounded solid angle, in `f32`, off the planar fallback), within
     /// the `f64` constructions' [containment
     /// bound](self#accuracy-how-far-outside-a-sample-can-be) (`2^-24 + 2^-46·(1/s +
     /// 2π/δ)` for Arvo's map, about `6·10^-8` rad for an ordinary triangle, where the

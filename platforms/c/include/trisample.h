@@ -467,10 +467,10 @@ int trisample_spherical_hemisphere_deficit(const struct trisample_spherical_tria
 // antipodal): solid angle and density 0, samples on its sides; else 0.
 int trisample_spherical_is_degenerate(const struct trisample_spherical_triangle *t, int *out);
 
-// `*out` = 1 when `trisample_spherical_sample` and `trisample_spherical_sample_basu_owen`
-// run the `f32` fast path (a well-conditioned triangle: samples within
-// `FAST_PATH_BOUND`, `1.07e-6` rad, of the triangle), else 0; the `_precise` functions
-// never do.
+// `*out` = 1 when the plain `trisample_spherical_*` functions use the `f32` fast path
+// (a well-conditioned triangle: samples within `FAST_PATH_BOUND`, `1.07e-6` rad, of the
+// triangle; vertices, solid angle and density from its `f32` setup too; inverses in
+// `f64`), else 0; the `_precise` functions never do.
 int trisample_spherical_uses_f32_fast_path(const struct trisample_spherical_triangle *t, int *out);
 
 // `*out` = the density of `trisample_spherical_sample` with respect to solid angle at
@@ -519,70 +519,70 @@ int trisample_spherical_sample_basu_owen_slice(const struct trisample_spherical_
                                                float *out);
 
 // As `trisample_spherical_vertices`, on the `f64` path for every triangle (the crate's
-// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-// `spherical::` golden lines).
+// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+// results, the same on every target).
 int trisample_spherical_vertices_precise(const struct trisample_spherical_triangle *t,
                                          float out[3][3]);
 
 // As `trisample_spherical_solid_angle`, on the `f64` path for every triangle (the crate's
-// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-// `spherical::` golden lines).
+// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+// results, the same on every target).
 int trisample_spherical_solid_angle_precise(const struct trisample_spherical_triangle *t,
                                             float *out);
 
 // As `trisample_spherical_hemisphere_deficit`, on the `f64` path for every triangle (the crate's
-// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-// `spherical::` golden lines).
+// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+// results, the same on every target).
 int trisample_spherical_hemisphere_deficit_precise(const struct trisample_spherical_triangle *t,
                                                    double *out);
 
 // As `trisample_spherical_pdf`, on the `f64` path for every triangle (the crate's
-// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-// `spherical::` golden lines).
+// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+// results, the same on every target).
 int trisample_spherical_pdf_precise(const struct trisample_spherical_triangle *t,
                                     const float w[3],
                                     float *out);
 
 // As `trisample_spherical_sample`, on the `f64` path for every triangle (the crate's
-// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-// `spherical::` golden lines).
+// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+// results, the same on every target).
 int trisample_spherical_sample_precise(const struct trisample_spherical_triangle *t,
                                        float u0,
                                        float u1,
                                        float out[3]);
 
 // As `trisample_spherical_invert`, on the `f64` path for every triangle (the crate's
-// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-// `spherical::` golden lines).
+// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+// results, the same on every target).
 int trisample_spherical_invert_precise(const struct trisample_spherical_triangle *t,
                                        const float w[3],
                                        float out[2]);
 
 // As `trisample_spherical_sample_basu_owen`, on the `f64` path for every triangle (the crate's
-// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-// `spherical::` golden lines).
+// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+// results, the same on every target).
 int trisample_spherical_sample_basu_owen_precise(const struct trisample_spherical_triangle *t,
                                                  uint32_t u,
                                                  float out[3]);
 
 // As `trisample_spherical_invert_basu_owen`, on the `f64` path for every triangle (the crate's
-// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-// `spherical::` golden lines).
+// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+// results, the same on every target).
 int trisample_spherical_invert_basu_owen_precise(const struct trisample_spherical_triangle *t,
                                                  const float w[3],
                                                  uint32_t *out);
 
 // As `trisample_spherical_sample_slice`, on the `f64` path for every triangle (the crate's
-// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-// `spherical::` golden lines).
+// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+// results, the same on every target).
 int trisample_spherical_sample_slice_precise(const struct trisample_spherical_triangle *t,
                                              const float *u,
                                              size_t n,
                                              float *out);
 
 // As `trisample_spherical_sample_basu_owen_slice`, on the `f64` path for every triangle (the crate's
-// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-// `spherical::` golden lines).
+// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+// results, the same on every target).
 int trisample_spherical_sample_basu_owen_slice_precise(const struct trisample_spherical_triangle *t,
                                                        const uint32_t *u,
                                                        size_t n,

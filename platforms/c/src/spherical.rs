@@ -264,10 +264,10 @@ pub unsafe extern "C" fn trisample_spherical_is_degenerate(
     })())
 }
 
-/// `*out` = 1 when `trisample_spherical_sample` and `trisample_spherical_sample_basu_owen`
-/// run the `f32` fast path (a well-conditioned triangle: samples within
-/// `FAST_PATH_BOUND`, `1.07e-6` rad, of the triangle), else 0; the `_precise` functions
-/// never do.
+/// `*out` = 1 when the plain `trisample_spherical_*` functions use the `f32` fast path
+/// (a well-conditioned triangle: samples within `FAST_PATH_BOUND`, `1.07e-6` rad, of the
+/// triangle; vertices, solid angle and density from its `f32` setup too; inverses in
+/// `f64`), else 0; the `_precise` functions never do.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_uses_f32_fast_path(
     t: *const trisample_spherical_triangle,
@@ -371,8 +371,8 @@ pub unsafe extern "C" fn trisample_spherical_sample_basu_owen_slice(
 // `is_degenerate` (the same on both paths), named with `_precise`.
 
 /// As `trisample_spherical_vertices`, on the `f64` path for every triangle (the crate's
-/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-/// `spherical::` golden lines).
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+/// results, the same on every target).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_vertices_precise(
     t: *const trisample_spherical_triangle,
@@ -383,8 +383,8 @@ pub unsafe extern "C" fn trisample_spherical_vertices_precise(
 }
 
 /// As `trisample_spherical_solid_angle`, on the `f64` path for every triangle (the crate's
-/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-/// `spherical::` golden lines).
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+/// results, the same on every target).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_solid_angle_precise(
     t: *const trisample_spherical_triangle,
@@ -395,8 +395,8 @@ pub unsafe extern "C" fn trisample_spherical_solid_angle_precise(
 }
 
 /// As `trisample_spherical_hemisphere_deficit`, on the `f64` path for every triangle (the crate's
-/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-/// `spherical::` golden lines).
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+/// results, the same on every target).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_hemisphere_deficit_precise(
     t: *const trisample_spherical_triangle,
@@ -407,8 +407,8 @@ pub unsafe extern "C" fn trisample_spherical_hemisphere_deficit_precise(
 }
 
 /// As `trisample_spherical_pdf`, on the `f64` path for every triangle (the crate's
-/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-/// `spherical::` golden lines).
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+/// results, the same on every target).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_pdf_precise(
     t: *const trisample_spherical_triangle,
@@ -420,8 +420,8 @@ pub unsafe extern "C" fn trisample_spherical_pdf_precise(
 }
 
 /// As `trisample_spherical_sample`, on the `f64` path for every triangle (the crate's
-/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-/// `spherical::` golden lines).
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+/// results, the same on every target).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_sample_precise(
     t: *const trisample_spherical_triangle,
@@ -434,8 +434,8 @@ pub unsafe extern "C" fn trisample_spherical_sample_precise(
 }
 
 /// As `trisample_spherical_invert`, on the `f64` path for every triangle (the crate's
-/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-/// `spherical::` golden lines).
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+/// results, the same on every target).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_invert_precise(
     t: *const trisample_spherical_triangle,
@@ -447,8 +447,8 @@ pub unsafe extern "C" fn trisample_spherical_invert_precise(
 }
 
 /// As `trisample_spherical_sample_basu_owen`, on the `f64` path for every triangle (the crate's
-/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-/// `spherical::` golden lines).
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+/// results, the same on every target).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_sample_basu_owen_precise(
     t: *const trisample_spherical_triangle,
@@ -460,8 +460,8 @@ pub unsafe extern "C" fn trisample_spherical_sample_basu_owen_precise(
 }
 
 /// As `trisample_spherical_invert_basu_owen`, on the `f64` path for every triangle (the crate's
-/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-/// `spherical::` golden lines).
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+/// results, the same on every target).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_invert_basu_owen_precise(
     t: *const trisample_spherical_triangle,
@@ -473,8 +473,8 @@ pub unsafe extern "C" fn trisample_spherical_invert_basu_owen_precise(
 }
 
 /// As `trisample_spherical_sample_slice`, on the `f64` path for every triangle (the crate's
-/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-/// `spherical::` golden lines).
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+/// results, the same on every target).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_sample_slice_precise(
     t: *const trisample_spherical_triangle,
@@ -487,8 +487,8 @@ pub unsafe extern "C" fn trisample_spherical_sample_slice_precise(
 }
 
 /// As `trisample_spherical_sample_basu_owen_slice`, on the `f64` path for every triangle (the crate's
-/// `SphericalTriangle::new_precise`: never the `f32` fast path; bit-identical to the
-/// `spherical::` golden lines).
+/// `SphericalTriangle::new_precise`: never the `f32` fast path; the `f64` path's
+/// results, the same on every target).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn trisample_spherical_sample_basu_owen_slice_precise(
     t: *const trisample_spherical_triangle,

@@ -98,9 +98,6 @@ fn golden_vectors_through_the_shipped_spirv() {
     random_through("spirv");
 }
 
-/// The committed tests/golden/vectors.txt (the crate's records that every surface
-/// compares with), parsed and run through the WGSL self-check kernel: every line of a
-/// family the GPU has.
 /// The golden families the GPU translation does not have (skipped by name, so that a
 /// new family fails the test until it is run or listed here).
 const NOT_ON_THE_GPU: [&str; 20] = [
@@ -126,6 +123,9 @@ const NOT_ON_THE_GPU: [&str; 20] = [
     "mesh::apportion_i32",
 ];
 
+/// The committed tests/golden/vectors.txt (the crate's records that every surface
+/// compares with), parsed and run through the WGSL self-check kernel: every line of a
+/// family the GPU has.
 #[test]
 fn the_committed_golden_file_through_wgsl() {
     use trisample_gpu_check::{op, request};
