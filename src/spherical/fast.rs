@@ -282,7 +282,7 @@ fn cos_poly(x: f32) -> f32 {
 mod tests {
     extern crate std;
     use super::super::SphericalTriangle;
-    use super::super::vector::{dot, sub, widen};
+    use super::super::vector::{dot, narrow, normalize, sub, widen};
 
     /// Random triangles (xorshift directions, cube-uniform then normalized by `new`):
     /// how many take the fast path, how often its check rejects, and how far its
@@ -352,12 +352,20 @@ mod tests {
         let octant = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         let generic = [[0.2, 0.3, 0.9], [0.8, -0.1, 0.4], [-0.3, 0.7, 0.5]];
         let tiny = [[1.0, 0.0, 0.0], [1.0, 1e-4, 0.0], [1.0, 0.0, 1e-4]];
-        for v in [octant, generic, tiny] {
+        let uneven = [
+            [0.038_243_234, 0.269_904_02, 0.326_055_65],
+            [0.487_280_13, -0.291_413_66, 0.049_908_52],
+            [0.3, 0.1, 0.9],
+        ];
+        for v in [octant, generic, tiny, uneven] {
             let t = SphericalTriangle::new(v).unwrap();
             let p = SphericalTriangle::new_precise(v).unwrap();
             assert!(!p.uses_f32_fast_path() && p.fast.is_none());
             if t.uses_f32_fast_path() {
-                let reference = SphericalTriangle::precise(p.vertices);
+                // The setup `new` built before the fast path: vertices normalized in
+                // f64 (not the fast path's f32 normalization), then the f64 setup.
+                let unit = v.map(|x| narrow(normalize(widen(x)).unwrap()));
+                let reference = SphericalTriangle::precise(unit);
                 assert_eq!(p, reference);
                 for u in [[0.5, 0.5], [0.25, 0.75], [0.0, 0.0]] {
                     let want = reference.sample_f64(u.map(f64::from));
@@ -370,6 +378,11 @@ mod tests {
             }
         }
         assert!(SphericalTriangle::new(octant).unwrap().uses_f32_fast_path());
+        // On `uneven` the two normalizations differ (in the last bit of some
+        // coordinates), so the comparison with `reference` above tells them apart.
+        assert!(SphericalTriangle::new(uneven).unwrap().uses_f32_fast_path());
+        let f64_unit = uneven.map(|x| narrow(normalize(widen(x)).unwrap()));
+        assert_ne!(f64_unit, uneven.map(super::unit_any));
         let nan = [[f32::NAN, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         let zero = [[0.0; 3], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         assert_eq!(SphericalTriangle::new_precise(nan), Err(NonFinite));
