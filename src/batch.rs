@@ -32,6 +32,17 @@ impl core::fmt::Display for LengthError {
 
 impl core::error::Error for LengthError {}
 
+/// `Ok` when a batch call's output is as long as its input (`needed` is the input's
+/// length, `given` the output's), the check every batch form makes before writing.
+#[inline]
+pub(crate) const fn same_length(needed: usize, given: usize) -> Result<(), LengthError> {
+    if needed == given {
+        Ok(())
+    } else {
+        Err(LengthError { needed, given })
+    }
+}
+
 /// `out[i] = f(input[i])` for every `i`, or [`LengthError`] (writing nothing) when
 /// the lengths differ.
 #[inline]
@@ -40,12 +51,7 @@ pub(crate) fn map_slice<I: Copy, O>(
     out: &mut [O],
     f: impl Fn(I) -> O,
 ) -> Result<(), LengthError> {
-    if input.len() != out.len() {
-        return Err(LengthError {
-            needed: input.len(),
-            given: out.len(),
-        });
-    }
+    same_length(input.len(), out.len())?;
     for (o, &i) in out.iter_mut().zip(input) {
         *o = f(i);
     }

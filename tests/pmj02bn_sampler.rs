@@ -4,7 +4,9 @@
 //! Cranley–Patterson rotation by `δ / spp`, and the 2-D samples are the shared table
 //! toroidally shifted, a (0, 2)-net on the torus at every power-of-two prefix.
 
+use trisample::LengthError;
 use trisample::generators::Generator as _;
+use trisample::generators::GeneratorError;
 use trisample::generators::Sequence as _;
 use trisample::generators::blue_noise::blue_noise_offset;
 use trisample::generators::pmj::{self, PmjError, Variant};
@@ -142,9 +144,11 @@ fn two_dimensional_samples_are_the_shared_table_shifted_and_stay_a_toroidal_net(
 #[test]
 fn misuse_is_an_error_not_a_panic() {
     let t = tables(2, 4, 0);
-    assert!(Pmj02BnSampler::new(&t, 0, 0).is_err());
-    assert!(Pmj02BnSampler::new(&t, 3, 0).is_err());
-    assert!(Pmj02BnSampler::new(&[], 1, 0).is_err());
+    // 8 points: no sets fit no length; 3 sets need 9 (3 each); 1 set of none needs 1.
+    let length = |needed, given| Err(GeneratorError::Length(LengthError { needed, given }));
+    assert_eq!(Pmj02BnSampler::new(&t, 0, 0).map(|_| ()), length(0, 8));
+    assert_eq!(Pmj02BnSampler::new(&t, 3, 0).map(|_| ()), length(9, 8));
+    assert_eq!(Pmj02BnSampler::new(&[], 1, 0).map(|_| ()), length(1, 0));
     let sampler = Pmj02BnSampler::new(&t, 2, 0).unwrap();
     assert_eq!(sampler.set_len(), 4);
     let mut five = [[0u32; 2]; 5];

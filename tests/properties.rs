@@ -256,12 +256,12 @@ proptest! {
     }
 
     #[test]
-    fn uniform_sample_rounds_as_documented_and_round_trips(u0 in word(), u1 in word()) {
+    fn square_root_sample_rounds_as_documented_and_round_trips(u0 in word(), u1 in word()) {
         square_root::sample(u0, u1);
     }
 
     #[test]
-    fn uniform_invert_is_the_documented_formula(x in word(), y in word()) {
+    fn square_root_invert_is_the_documented_formula(x in word(), y in word()) {
         square_root::invert(x, y);
     }
 

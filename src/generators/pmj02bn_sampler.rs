@@ -74,17 +74,19 @@ impl<'t> Pmj02BnSampler<'t> {
     /// after the other; `seed` picks the 1-D samples' permutations.
     ///
     /// # Errors
-    /// [`GeneratorError::Length`] (`needed`: the next length that would do, `given`:
-    /// the tables' length) if `sets` is 0, `tables` is empty, or `tables.len()`
-    /// is not a multiple of `sets`.
+    /// [`GeneratorError::Length`] if `sets` is 0, `tables` is empty, or `tables.len()`
+    /// is not a multiple of `sets`: `given` is `tables.len()`, `needed` the smallest
+    /// non-zero multiple of `sets` at or above it (`0` when `sets` is 0, which no
+    /// length satisfies).
     pub fn new(tables: &'t [[u32; 2]], sets: usize, seed: u32) -> Result<Self, GeneratorError> {
         if sets == 0 || tables.is_empty() || !tables.len().is_multiple_of(sets) {
-            // `input` is the tables' length, `output` the nearest length that holds a
-            // whole, non-zero number of points per set (0 when `sets` is 0).
+            // `needed` is the nearest length at or above the tables' that holds a
+            // whole, non-zero number of points per set (0 when `sets` is 0, since no
+            // length would do), `given` the tables' length.
             let whole = tables.len().div_ceil(sets.max(1)).max(1) * sets;
             return Err(GeneratorError::Length(LengthError {
-                needed: tables.len(),
-                given: whole,
+                needed: whole,
+                given: tables.len(),
             }));
         }
         Ok(Self {

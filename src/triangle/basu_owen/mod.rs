@@ -58,7 +58,7 @@ pub use forward::{sample, sample_64};
 pub use inverse::{invert, invert_64};
 
 use crate::barycentric::Barycentric;
-use crate::batch::LengthError;
+use crate::batch::{LengthError, same_length};
 
 /// The density of [`sample`] for a uniformly distributed sample, with respect to area on
 /// the reference triangle: `1 / area = 2` everywhere.
@@ -79,12 +79,7 @@ pub const fn pdf(_b: Barycentric) -> f32 {
 /// in the `forward` source file), which is faster than the element-wise loop where the
 /// compiler vectorizes (checked equal to `sample` on every `u32`).
 pub(crate) fn sample_blocked(samples: &[u32], out: &mut [Barycentric]) -> Result<(), LengthError> {
-    if samples.len() != out.len() {
-        return Err(LengthError {
-            needed: samples.len(),
-            given: out.len(),
-        });
-    }
+    same_length(samples.len(), out.len())?;
     forward::sample_blocked(samples, out);
     Ok(())
 }
@@ -100,14 +95,11 @@ pub(crate) fn sample_blocked(samples: &[u32], out: &mut [Barycentric]) -> Result
 /// keep coordinates in separate arrays.
 ///
 /// # Errors
-/// [`LengthError`] when an output's length differs from the input's (`output` is the
-/// first such length); the outputs are then left untouched.
+/// [`LengthError`] when an output's length differs from the input's (`given` is the
+/// first such output's length); the outputs are then left untouched.
 pub fn sample_slice_soa(samples: &[u32], out: [&mut [u32]; 3]) -> Result<(), LengthError> {
-    if let Some(o) = out.iter().find(|o| o.len() != samples.len()) {
-        return Err(LengthError {
-            needed: samples.len(),
-            given: o.len(),
-        });
+    for o in &out {
+        same_length(samples.len(), o.len())?;
     }
     forward::sample_blocked_soa(samples, out);
     Ok(())
@@ -122,12 +114,7 @@ pub fn sample_slice_soa(samples: &[u32], out: [&mut [u32]; 3]) -> Result<(), Len
 /// # Errors
 /// [`LengthError`] when the lengths differ; `out` is then left untouched.
 pub fn sample_f32_slice(samples: &[f32], out: &mut [[f32; 3]]) -> Result<(), LengthError> {
-    if samples.len() != out.len() {
-        return Err(LengthError {
-            needed: samples.len(),
-            given: out.len(),
-        });
-    }
+    same_length(samples.len(), out.len())?;
     float::sample_f32_blocked(samples, out);
     Ok(())
 }
