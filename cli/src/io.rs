@@ -1,5 +1,6 @@
 //! Line-oriented input and exact decimal input/output shared by the subcommands.
 
+use crate::args::shown;
 use std::io::{BufRead, BufWriter, Write};
 
 /// Why a command failed after its command line was accepted.
@@ -67,10 +68,13 @@ pub fn eprint_line(message: &str) {
     let _ = writeln!(std::io::stderr().lock(), "{message}");
 }
 
+/// How the tool names its standard input in an error: `trisample: <stdin>: line N: ...`.
+pub const STDIN: &str = "<stdin>";
+
 /// Run `per_line` over every stdin line (1-based numbers), writing its output to stdout.
-/// Stops at the first error. A bad line is reported as `line N: problem`, after the
-/// output of the lines before it has been written; a failed write is an output failure,
-/// which names no line.
+/// Stops at the first error. A bad line is reported as `<stdin>: line N: problem`, after
+/// the output of the lines before it has been written; a failed write is an output
+/// failure, which names no line.
 pub fn for_each_line(
     mut per_line: impl FnMut(&str, &mut dyn Write) -> Result<(), LineFail>,
 ) -> Result<(), Failure> {
@@ -79,7 +83,10 @@ pub fn for_each_line(
     for (i, line) in stdin.lines().enumerate() {
         let result = match line {
             Ok(line) => per_line(line.trim(), &mut out),
-            Err(e) => Err(LineFail::Bad(format!("cannot read input: {e}"))),
+            Err(e) => Err(LineFail::Bad(format!(
+                "cannot read input: {}",
+                describe(&e)
+            ))),
         };
         match result {
             Ok(()) => {}
@@ -88,7 +95,10 @@ pub fn for_each_line(
                 // Had the earlier output not been buffered, its failure would have come
                 // first: deliver it before the input error.
                 out.flush()?;
-                return Err(Failure::Input(format!("line {}: {message}", i + 1)));
+                return Err(Failure::Input(format!(
+                    "{STDIN}: line {}: {message}",
+                    i + 1
+                )));
             }
         }
     }
@@ -96,26 +106,26 @@ pub fn for_each_line(
     Ok(())
 }
 
-/// Split a line into exactly `n` whitespace-separated fields.
+/// The `n` values of an input line: the line is those `n` whitespace-separated fields,
+/// or `set index` (two integers) and them, as `trisample points` prints its points (so
+/// its output pipes into `map`: the values are the line's last `n` fields).
 pub fn fields(line: &str, n: usize) -> Result<Vec<&str>, String> {
     let f: Vec<&str> = line.split_whitespace().collect();
     if f.len() == n {
         Ok(f)
+    } else if f.len() == n + 2 {
+        crate::args::parse_u32(f[0], "a set number")?;
+        crate::args::parse_u32(f[1], "an index")?;
+        Ok(f[2..].to_vec())
     } else if f.is_empty() {
         Err(format!("empty line, expected {n} value(s)"))
     } else {
-        Err(format!("expected {n} value(s), found {}", f.len()))
+        Err(format!(
+            "expected {n} value(s), or `set index` and {n} (as `trisample points` prints), \
+             found {} fields",
+            f.len()
+        ))
     }
-}
-
-/// A decimal `u32` (the raw bits of a 0.32 sample).
-pub fn parse_u32(field: &str) -> Result<u32, String> {
-    field.parse::<u32>().map_err(|e| match e.kind() {
-        std::num::IntErrorKind::PosOverflow | std::num::IntErrorKind::NegOverflow => {
-            format!("`{field}` is out of range for a u32 (0..=4294967295)")
-        }
-        _ => format!("`{field}` is not a decimal u32"),
-    })
 }
 
 /// The exact decimal expansion of `raw / 2^32` (at most 32 fractional digits, trailing
@@ -136,7 +146,7 @@ pub const MAX_FRACTION_DIGITS: usize = 32;
 
 /// A decimal in `[0, 1]` as an exact fraction `numerator / 10^MAX_FRACTION_DIGITS`.
 pub fn parse_unit_decimal(field: &str) -> Result<u128, String> {
-    let bad = || format!("`{field}` is not a decimal number in [0, 1]");
+    let bad = || format!("{} is not a decimal number in [0, 1]", shown(field));
     let (int, frac) = field.split_once('.').unwrap_or((field, ""));
     if int.is_empty() && frac.is_empty()
         || !int.bytes().all(|b| b.is_ascii_digit())
@@ -146,7 +156,8 @@ pub fn parse_unit_decimal(field: &str) -> Result<u128, String> {
     }
     if frac.len() > MAX_FRACTION_DIGITS {
         return Err(format!(
-            "`{field}` has more than {MAX_FRACTION_DIGITS} fractional digits"
+            "{} has more than {MAX_FRACTION_DIGITS} fractional digits",
+            shown(field)
         ));
     }
     let int_digits = int.trim_start_matches('0');
@@ -163,7 +174,7 @@ pub fn parse_unit_decimal(field: &str) -> Result<u128, String> {
             * 10u128.pow((MAX_FRACTION_DIGITS - frac.len()) as u32)
     };
     if int > 1 || (int == 1 && frac_value > 0) {
-        return Err(format!("`{field}` is greater than 1"));
+        return Err(format!("{} is greater than 1", shown(field)));
     }
     Ok(int * scale + frac_value)
 }
@@ -212,13 +223,4 @@ pub fn parse_barycentric_line(line: &str) -> Result<trisample::Barycentric, Stri
         "after rounding to 0.32 fixed point the point is a vertex or outside the triangle"
             .to_string()
     })
-}
-
-/// A decimal `f32` that must be finite.
-pub fn parse_finite_f32(field: &str) -> Result<f32, String> {
-    match field.parse::<f32>() {
-        Ok(x) if x.is_finite() => Ok(x),
-        Ok(_) => Err(format!("`{field}` is not finite")),
-        Err(_) => Err(format!("`{field}` is not a decimal number")),
-    }
 }

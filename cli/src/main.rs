@@ -8,15 +8,21 @@
 //! trisample points vdc4 --count 16 --sets 2 --owen4
 //! trisample throughput basu-owen [--count N]
 //! trisample mesh --obj bunny.obj --count 1024 --sets 4
-//! trisample --help   # also `map --help`, `points --help`, …
+//! trisample points vdc4 --count 16 | trisample map basu-owen
+//! trisample --help   # also `map --help`, `points --help`, …; `trisample --version`
 //! ```
 //!
 //! (From a clone without installing: `cargo run --release -p trisample-cli -- …`.)
 //!
-//! Input is read line by line from stdin. A malformed or out-of-range line stops the
-//! tool with `line N: <problem>` on stderr and exit status 1. A usage error names what
-//! was wrong (and what was expected) on stderr and exits with status 2; `--help` (or
-//! `-h`) on any command prints its usage to stdout and exits with 0.
+//! The command line is read with `lexopt` (small, no proc macros, so the cold build is
+//! the library's and a few seconds more); the numbers on it and on the input lines follow one grammar
+//! (`args.rs`). Input is read line by line from stdin; a line may start with the
+//! `set index` that `trisample points` prints, so that its output pipes into `map`.
+//! Every error message starts with `trisample: ` and quotes at most 40 characters of a
+//! token. A malformed or out-of-range line stops the tool with
+//! `trisample: <stdin>: line N: <problem>` on stderr and exit status 1. A usage error
+//! names what was wrong (and what was expected) on stderr and exits with status 2;
+//! `--help` (or `-h`) on any command prints its usage to stdout and exits with 0.
 //! Output is streamed (memory does not grow with `--count` or the input). A closed
 //! stdout (the reader has gone, as in `trisample ... | head`) ends the tool quietly with
 //! status 0; any other write error prints `trisample: error writing to standard output:
@@ -25,6 +31,7 @@
 //! Fixed-point values are printed as exact decimals (a 0.32 value has at most 32
 //! fractional digits), so the output can be parsed back without loss.
 
+mod args;
 mod basu_owen_cmd;
 mod io;
 mod mappings_cmd;
@@ -32,9 +39,16 @@ mod mesh_cmd;
 mod points_cmd;
 mod throughput_cmd;
 
+use args::{Args, Error, Next, shown};
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: trisample <command> <mapping> [options]
+const USAGE: &str = concat!(
+    "usage: trisample <command> [<argument>] [options]
+       trisample map|invert <mapping> [--tri \"ax ay az bx by bz cx cy cz\"] < input
+       trisample points <generator> --count N [options]
+       trisample mesh --obj FILE --count N [options]
+       trisample throughput <mapping> [--count N]
+       trisample --help | --version
 commands:
   map basu-owen        read one u32 sample per line, print `b0 b1 b2` (exact decimals)
   invert basu-owen     read `b0 b1 b2` per line (decimals summing to exactly 1), print the u32
@@ -50,7 +64,8 @@ commands:
                        read `x y z` per line, print `u0 u1` (u32)
   invert spherical-basu-owen --tri \"...\"
                        read `x y z` per line, print the u32
-  points <generator>   print sample points (see `trisample points --help`)
+  points <generator>   print sample points, `set index u...`; they pipe into `map`:
+                       `trisample points vdc4 --count 16 | trisample map basu-owen`
   throughput <mapping> [--count N]
                        time the slice form over N generated inputs (default 2^20), print
                        `ns_per_sample X` last; mappings: basu-owen, basu-owen-f32,
@@ -58,32 +73,21 @@ commands:
                        arvo, spherical-basu-owen (both on the octant)
   mesh --obj FILE --count N [--sets K] [--seed S] [--owen4 | --exact | --random]
                        points on a whole OBJ mesh, `set index triangle b0 b1 b2 x y z`
-                       (see `trisample mesh --help`)
-  help                 this text (also `--help` or `-h`, after any command)
-errors: a bad input line exits with status 1, a bad command line with status 2";
+  help [<command>]     this text, or the command's (also `--help` or `-h` after it)
+options: -h, --help (this text), -V, --version (print `trisample <version>`)
+",
+    include_str!("numbers_help.txt"),
+    "
+errors start with `trisample: `; a bad input line exits with status 1
+(`trisample: <stdin>: line N: ...`), a bad command line with status 2"
+);
 
 /// The commands, in the order the usage lists them.
 const COMMANDS: &[&str] = &["map", "invert", "points", "throughput", "mesh", "help"];
 
-/// What `map` and `invert` accept after the command.
-const MAPPINGS: &[&str] = &[
-    "basu-owen",
-    "square-root",
-    "low-distortion",
-    "spherical",
-    "spherical-basu-owen",
-];
-
-/// The mappings that read their triangle from `--tri`.
-const SPHERICAL: &[&str] = &["spherical", "spherical-basu-owen"];
-
-fn is_help(arg: &str) -> bool {
-    matches!(arg, "--help" | "-h")
-}
-
 /// A usage error: what was wrong, then where to read the usage; exit status 2.
 fn usage_error(message: &str, help: &str) -> ExitCode {
-    io::eprint_line(&format!("{message}\nrun `{help}` for the usage"));
+    io::eprint_line(&format!("trisample: {message}\nrun `{help}` for the usage"));
     ExitCode::from(2)
 }
 
@@ -100,171 +104,96 @@ fn failure(f: io::Failure) -> ExitCode {
             ExitCode::from(1)
         }
         io::Failure::Input(message) => {
-            io::eprint_line(&message);
+            io::eprint_line(&format!("trisample: {message}"));
             ExitCode::from(1)
         }
     }
 }
 
-/// Prints a usage text to stdout: status 0, or the write error's.
-fn help(text: &str) -> ExitCode {
-    match io::print_text(text) {
+/// Prints a text to stdout: status 0, or the write error's.
+fn print(text: &str) -> ExitCode {
+    match io::print_text(text.trim_end()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => failure(f),
+    }
+}
+
+/// A command's usage text.
+fn usage_of(command: &str) -> &'static str {
+    match command {
+        "map" => mappings_cmd::MAP_USAGE,
+        "invert" => mappings_cmd::INVERT_USAGE,
+        "points" => points_cmd::USAGE,
+        "mesh" => mesh_cmd::USAGE,
+        "throughput" => throughput_cmd::USAGE,
+        _ => USAGE,
     }
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    let result = match args.as_slice() {
-        [] => {
-            return usage_error(
-                &format!(
-                    "trisample: missing the command; expected one of: {}",
-                    COMMANDS.join(", ")
+    let mut parser = lexopt::Parser::from_env();
+    let mut top = Args {
+        parser: &mut parser,
+        context: "trisample".into(),
+    };
+    let unknown = |what: &str| {
+        usage_error(
+            &format!("{what}; expected one of: {}", COMMANDS.join(", ")),
+            "trisample --help",
+        )
+    };
+    let command = match top.next() {
+        Ok(None) => return unknown("missing the command"),
+        Ok(Some(Next::Help)) => return print(USAGE),
+        Ok(Some(Next::Flag(f))) if f == "--version" || f == "-V" => {
+            return match top.next() {
+                Ok(None) => print(concat!("trisample ", env!("CARGO_PKG_VERSION"))),
+                Ok(Some(Next::Flag(a) | Next::Value(a))) => usage_error(
+                    &format!("--version takes no argument (got {})", shown(&a)),
+                    "trisample --help",
                 ),
-                "trisample --help",
-            );
+                Ok(Some(Next::Help)) => print(USAGE),
+                Err(_) => usage_error("--version takes no argument", "trisample --help"),
+            };
         }
-        ["help" | "--help" | "-h", ..] => return help(USAGE),
-        [command @ ("map" | "invert"), rest @ ..] => {
-            if rest.iter().any(|a| is_help(a)) || rest == ["help"] {
-                return help(USAGE);
-            }
-            match map_or_invert(command, rest) {
-                Ok(result) => result,
-                Err(exit) => return exit,
-            }
+        Ok(Some(Next::Flag(f))) => {
+            return unknown(&format!("unknown option {} before the command", shown(&f)));
         }
-        ["points", rest @ ..] => match points_cmd::run(rest) {
-            Ok(()) => Ok(()),
-            Err(points_cmd::Error::Run(e)) => Err(e),
-            Err(points_cmd::Error::Usage(message)) => {
-                return usage_error(&format!("points: {message}"), "trisample points --help");
-            }
-        },
-        ["mesh", rest @ ..] => {
-            if rest.iter().any(|a| is_help(a)) || rest == ["help"] {
-                return help(mesh_cmd::USAGE);
-            }
-            match mesh_cmd::run(rest) {
-                Ok(()) => Ok(()),
-                Err(mesh_cmd::Error::Run(f)) => Err(f),
-                Err(mesh_cmd::Error::Usage(message)) => {
-                    return usage_error(&format!("mesh: {message}"), "trisample mesh --help");
-                }
-            }
-        }
-        ["throughput", rest @ ..] => {
-            if rest.iter().any(|a| is_help(a)) || rest == ["help"] {
-                return help(throughput_cmd::USAGE);
-            }
-            match throughput_cmd::run(rest) {
-                Ok(()) => Ok(()),
-                Err(throughput_cmd::Error::Run(f)) => Err(f),
-                Err(throughput_cmd::Error::Usage(message)) => {
-                    return usage_error(&message, "trisample throughput --help");
-                }
-            }
-        }
-        [other, ..] => {
-            return usage_error(
-                &format!(
-                    "trisample: unknown command '{other}'; expected one of: {}",
-                    COMMANDS.join(", ")
+        Ok(Some(Next::Value(v))) => v,
+        Err(Error::Usage(m)) => return usage_error(&m, "trisample --help"),
+        Err(_) => return unknown("unreadable command line"),
+    };
+    let mut args = Args {
+        parser: &mut parser,
+        context: command.clone(),
+    };
+    let result = match command.as_str() {
+        "help" => {
+            return match args.next() {
+                Ok(None) => print(USAGE),
+                Ok(Some(Next::Value(c))) if COMMANDS.contains(&c.as_str()) => print(usage_of(&c)),
+                Ok(Some(Next::Value(a) | Next::Flag(a))) => usage_error(
+                    &format!(
+                        "help: unknown command {}; expected one of: {}",
+                        shown(&a),
+                        COMMANDS.join(", ")
+                    ),
+                    "trisample --help",
                 ),
-                "trisample --help",
-            );
+                Ok(Some(Next::Help)) => print(USAGE),
+                Err(_) => print(USAGE),
+            };
         }
+        "map" | "invert" => mappings_cmd::run(&command, &mut args),
+        "points" => points_cmd::run(&mut args),
+        "mesh" => mesh_cmd::run(&mut args),
+        "throughput" => throughput_cmd::run(&mut args),
+        other => return unknown(&format!("unknown command {}", shown(other))),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(f) => failure(f),
+        Err(Error::Help) => print(usage_of(&command)),
+        Err(Error::Usage(message)) => usage_error(&message, &format!("trisample {command} --help")),
+        Err(Error::Run(f)) => failure(f),
     }
-}
-
-/// `map`/`invert` with what follows: runs the command, or returns the usage error's exit.
-fn map_or_invert(command: &str, rest: &[&str]) -> Result<Result<(), io::Failure>, ExitCode> {
-    let help = format!("trisample {command} --help");
-    let expected = MAPPINGS.join(", ");
-    let Some((&mapping, options)) = rest.split_first() else {
-        return Err(usage_error(
-            &format!("{command}: missing the mapping; expected one of: {expected}"),
-            &help,
-        ));
-    };
-    // `uniform`: 0.1's name for the square-root map, kept as an undocumented alias.
-    let mapping = if mapping == "uniform" {
-        "square-root"
-    } else {
-        mapping
-    };
-    if !MAPPINGS.contains(&mapping) {
-        return Err(usage_error(
-            &format!("{command}: unknown mapping '{mapping}'; expected one of: {expected}"),
-            &help,
-        ));
-    }
-    if !SPHERICAL.contains(&mapping) {
-        if let Some(extra) = options.first() {
-            return Err(usage_error(
-                &format!(
-                    "{command} {mapping}: unexpected argument '{extra}' (it takes no options; \
-                     the input is read from stdin)"
-                ),
-                &help,
-            ));
-        }
-        return Ok(match (command, mapping) {
-            ("map", "basu-owen") => basu_owen_cmd::map(),
-            ("invert", "basu-owen") => basu_owen_cmd::invert(),
-            ("map", "square-root") => mappings_cmd::map_planar(&mappings_cmd::SQUARE_ROOT),
-            ("map", _) => mappings_cmd::map_planar(&mappings_cmd::LOW_DISTORTION),
-            (_, "square-root") => mappings_cmd::invert_planar(&mappings_cmd::SQUARE_ROOT),
-            _ => mappings_cmd::invert_planar(&mappings_cmd::LOW_DISTORTION),
-        });
-    }
-    let tri = match options {
-        ["--tri", tri] => tri,
-        [] => {
-            return Err(usage_error(
-                &format!(
-                    "{command} {mapping}: missing --tri \"ax ay az bx by bz cx cy cz\" \
-                     (the triangle's three vertices)"
-                ),
-                &help,
-            ));
-        }
-        ["--tri"] => {
-            return Err(usage_error(
-                &format!(
-                    "{command} {mapping}: --tri needs a value, \"ax ay az bx by bz cx cy cz\""
-                ),
-                &help,
-            ));
-        }
-        ["--tri", _, extra, ..] => {
-            return Err(usage_error(
-                &format!("{command} {mapping}: unexpected argument '{extra}' after --tri"),
-                &help,
-            ));
-        }
-        [other, ..] => {
-            return Err(usage_error(
-                &format!("{command} {mapping}: unknown option '{other}'; expected --tri"),
-                &help,
-            ));
-        }
-    };
-    let t = match mappings_cmd::parse_triangle(tri) {
-        Ok(t) => t,
-        Err(e) => return Err(usage_error(&e, &help)),
-    };
-    Ok(match (command, mapping) {
-        ("map", "spherical") => mappings_cmd::map_spherical(&t),
-        ("map", _) => mappings_cmd::map_spherical_basu_owen(&t),
-        (_, "spherical") => mappings_cmd::invert_spherical(&t),
-        _ => mappings_cmd::invert_spherical_basu_owen(&t),
-    })
 }

@@ -10,6 +10,7 @@
 //! memory holds the mesh and its table (and, for `--exact`, one count per triangle),
 //! never anything per point.
 
+use crate::args::{Args, Error, Next, parse_f32, shown};
 use crate::io::Failure;
 use std::fmt::Write as _;
 use std::io::Write;
@@ -18,29 +19,31 @@ use trisample::generators::random::Pcg32;
 use trisample::generators::scramble::{cranley_patterson, owen_base4};
 use trisample::mesh::{self, Mesh, MeshSample};
 
-pub const USAGE: &str =
+pub const USAGE: &str = concat!(
     "usage: trisample mesh --obj FILE --count N [--sets K] [--seed S] [--owen4 | --exact | --random] [--throughput]
 prints `set index triangle b0 b1 b2 x y z` per point: `triangle` is the 0-based index of
 the triangle in file order (a polygon face is fanned into consecutive triangles), b0 b1
-b2 its barycentric weights (of the face's vertices in file order), x y z the point
+b2 its barycentric weights (of the face's vertices in file order), x y z the point in
+the file's coordinates
+options:
+  --obj FILE    the OBJ mesh (required)
+  --count N     the number of points of each set, at most 2^32 (required)
+  --sets K      the number of sets (default 1)
+  --seed S      the seed of the randomizations (default 0)
+  --throughput  instead of printing, time `Mesh::sample_slice` over the N samples of
+                each set (after reading the file and preparing the table) and print
+                `prepare_ms X` and `points_per_second Y`
+  -h, --help    this text
 randomization of set k of K (parameters from Pcg32 with the seed and stream k):
-  (default) base-4 van der Corput points, Cranley-Patterson rotated per set
-  --owen4   base-4 van der Corput points, Owen-scrambled (owen_base4) per set
-  --exact   exactly N·A_i/A points per triangle (largest remainder), stratified inside
-            each triangle, a rotation of the strata per set; the counts are
-            deterministic, so an integral estimate from them is biased
-  --random  independent area-weighted random points (the baseline of other tools)
---throughput  instead of printing, time `Mesh::sample_slice` over the N samples of each
-              set (after reading the file and preparing the table) and print
-              `prepare_ms X` and `points_per_second Y`
---sets defaults to 1, --seed to 0; N ≤ 2^32";
-
-/// A bad command line (exit status 2) or a bad file / failed run (exit status 1, or a
-/// quiet 0 for a closed stdout).
-pub enum Error {
-    Usage(String),
-    Run(Failure),
-}
+  (default)     base-4 van der Corput points, Cranley-Patterson rotated per set
+  --owen4       base-4 van der Corput points, Owen-scrambled (owen_base4) per set
+  --exact       exactly N·A_i/A points per triangle (largest remainder), stratified
+                inside each triangle, a rotation of the strata per set; the counts are
+                deterministic, so an integral estimate from them is biased
+  --random      independent area-weighted random points (the baseline of other tools)
+",
+    include_str!("numbers_help.txt")
+);
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Kind {
@@ -59,54 +62,53 @@ struct Options {
     throughput: bool,
 }
 
-fn value<'a>(flag: &str, rest: &mut &[&'a str]) -> Result<&'a str, Error> {
-    let (&v, tail) = rest
-        .split_first()
-        .ok_or_else(|| Error::Usage(format!("{flag} needs a value")))?;
-    *rest = tail;
-    Ok(v)
-}
-
-fn flag_number<T: std::str::FromStr>(flag: &str, v: &str) -> Result<T, Error> {
-    v.parse().map_err(|_| {
-        Error::Usage(format!(
-            "{flag} `{v}` is not a non-negative integer in range"
-        ))
-    })
-}
-
-fn parse(args: &[&str]) -> Result<Options, Error> {
-    let mut rest = args;
+fn parse(args: &mut Args<'_>) -> Result<Options, Error> {
     let (mut obj, mut count, mut sets, mut seed, mut kind) = (None, None, 1, 0, None);
     let mut throughput = false;
-    while let Some((&flag, tail)) = rest.split_first() {
-        rest = tail;
-        let mut set_kind = |k: Kind| {
-            if kind.replace(k).is_some() {
-                Err(Error::Usage(format!(
-                    "{flag}: only one of --owen4, --exact, --random"
-                )))
-            } else {
-                Ok(())
-            }
+    let u32_max = u64::from(u32::MAX);
+    while let Some(arg) = args.next()? {
+        let flag = match arg {
+            Next::Help => return Err(Error::Help),
+            Next::Value(v) if v == "help" => return Err(Error::Help),
+            Next::Value(v) => return Err(args.unexpected(&v)),
+            Next::Flag(f) => f,
         };
-        match flag {
-            "--obj" => obj = Some(value(flag, &mut rest)?.to_string()),
-            "--count" => count = Some(flag_number::<u64>(flag, value(flag, &mut rest)?)?),
-            "--sets" => sets = flag_number(flag, value(flag, &mut rest)?)?,
-            "--seed" => seed = flag_number(flag, value(flag, &mut rest)?)?,
-            "--owen4" => set_kind(Kind::Owen)?,
-            "--exact" => set_kind(Kind::Exact)?,
-            "--random" => set_kind(Kind::Random)?,
-            "--throughput" => throughput = true,
-            other => return Err(Error::Usage(format!("unexpected argument '{other}'"))),
+        let k = match flag.as_str() {
+            "--obj" => {
+                obj = Some(args.value(&flag)?);
+                None
+            }
+            "--count" => {
+                count = Some(args.number(&flag, 1 << 32)?);
+                None
+            }
+            #[allow(clippy::cast_possible_truncation)] // at most u32::MAX
+            "--sets" => {
+                sets = args.number(&flag, u32_max)? as u32;
+                None
+            }
+            #[allow(clippy::cast_possible_truncation)] // at most u32::MAX
+            "--seed" => {
+                seed = args.number(&flag, u32_max)? as u32;
+                None
+            }
+            "--owen4" => Some(Kind::Owen),
+            "--exact" => Some(Kind::Exact),
+            "--random" => Some(Kind::Random),
+            "--throughput" => {
+                throughput = true;
+                None
+            }
+            _ => return Err(args.unknown(&flag)),
+        };
+        if let Some(k) = k
+            && kind.replace(k).is_some()
+        {
+            return Err(args.error(format!("{flag}: only one of --owen4, --exact, --random")));
         }
     }
-    let obj = obj.ok_or_else(|| Error::Usage("missing --obj FILE".into()))?;
-    let count = count.ok_or_else(|| Error::Usage("missing --count N".into()))?;
-    if count > 1 << 32 {
-        return Err(Error::Usage(format!("--count {count} exceeds 2^32")));
-    }
+    let obj = obj.ok_or_else(|| args.error("missing --obj FILE"))?;
+    let count = count.ok_or_else(|| args.error("missing --count N"))?;
     Ok(Options {
         obj,
         count,
@@ -128,19 +130,15 @@ struct Seen {
     first_vertex: Option<(usize, bool)>,
 }
 
-/// A number of an OBJ line as `tobj` reads it (`f32`).
+/// A number of an OBJ line as `tobj` reads it (`f32`), which may be infinite.
 fn number(what: &str, word: &str) -> Result<f32, String> {
     word.parse::<f32>()
-        .map_err(|_| format!("{what} `{word}` is not a number"))
+        .map_err(|_| format!("{what} {} is not a number", shown(word)))
 }
 
+/// A finite number of an OBJ line: not `nan`/`inf`, and within the `f32` range.
 fn finite(what: &str, word: &str) -> Result<f32, String> {
-    let x = number(what, word)?;
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(format!("{what} `{word}` is not finite"))
-    }
+    parse_f32(word).map_err(|e| format!("{what} {e}"))
 }
 
 /// One `v x y z [w | r g b]` line.
@@ -170,7 +168,9 @@ fn scan_vertex(n: usize, values: &[&str], seen: &mut Seen) -> Result<(), String>
         for (x, word) in xyz.iter().zip(values) {
             if !(x / weight).is_finite() {
                 return Err(format!(
-                    "vertex coordinate `{word}` divided by w `{w}` is not finite"
+                    "vertex coordinate {} divided by w {} is not finite",
+                    shown(word),
+                    shown(w)
                 ));
             }
         }
@@ -205,9 +205,12 @@ fn index(word: &str, defined: i64, what: &str, items: &str) -> Result<i64, Strin
         .parse()
         .map_err(|e: std::num::ParseIntError| match e.kind() {
             std::num::IntErrorKind::PosOverflow | std::num::IntErrorKind::NegOverflow => {
-                format!("{what} index `{word}` is out of range ({defined} {items} defined so far)")
+                format!(
+                    "{what} index {} is out of range ({defined} {items} defined so far)",
+                    shown(word)
+                )
             }
-            _ => format!("{what} index `{word}` is not an integer"),
+            _ => format!("{what} index {} is not an integer", shown(word)),
         })?;
     let resolved = if k < 0 { defined + k + 1 } else { k };
     if k == 0 || resolved < 1 || resolved > defined {
@@ -223,7 +226,8 @@ fn scan_reference(element: &str, r: &str, seen: &Seen) -> Result<(), String> {
     let parts: Vec<&str> = r.split('/').collect();
     if parts.len() > 3 {
         return Err(format!(
-            "{element} vertex `{r}` has more than 3 indices (v/vt/vn)"
+            "{element} vertex {} has more than 3 indices (v/vt/vn)",
+            shown(r)
         ));
     }
     let starts_with_integer = match parts[0].parse::<i64>() {
@@ -235,7 +239,8 @@ fn scan_reference(element: &str, r: &str, seen: &Seen) -> Result<(), String> {
     };
     if !starts_with_integer {
         return Err(format!(
-            "{element} vertex `{r}` does not start with an integer index"
+            "{element} vertex {} does not start with an integer index",
+            shown(r)
         ));
     }
     index(
@@ -250,7 +255,7 @@ fn scan_reference(element: &str, r: &str, seen: &Seen) -> Result<(), String> {
     ] {
         if let Some(p) = part.filter(|p| !p.is_empty()) {
             index(p, defined, what, &format!("{what}s"))
-                .map_err(|e| format!("{element} vertex `{r}`: {e}"))?;
+                .map_err(|e| format!("{element} vertex {}: {e}", shown(r)))?;
         }
     }
     Ok(())
@@ -403,7 +408,8 @@ fn load(path: &str) -> Result<Loaded, String> {
     Ok((positions, indices))
 }
 
-pub fn run(args: &[&str]) -> Result<(), Error> {
+/// `mesh` with its arguments.
+pub fn run(args: &mut Args<'_>) -> Result<(), Error> {
     let o = parse(args)?;
     let (positions, indices) = load(&o.obj).map_err(|e| Error::Run(Failure::Input(e)))?;
     let mut table = vec![0u64; mesh::table_len(indices.len())];

@@ -2,6 +2,7 @@
 //! points, one per line, as `set index u` (1-D) or `set index u0 u1` (2-D) with raw
 //! u32 values, or `set index b0 b1 b2` (exact decimals) for the lattice.
 
+use crate::args::{Args, Error, Next, parse_u32, shown};
 use crate::io::{Failure, exact_decimal_u0f32};
 use std::io::{BufWriter, Write};
 use trisample::generators::blue_noise::blue_noise_offset;
@@ -14,21 +15,32 @@ use trisample::generators::sobol::Sobol02;
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
 use trisample::generators::{GeneratorError, Sequence};
 
-pub const USAGE: &str = "usage: trisample points <generator> --count N [--sets K] [--seed S] [--cp | --pixel X,Y | --xor | --owen2 | --owen4]
+pub const USAGE: &str = concat!(
+    "usage: trisample points <generator> --count N [--sets K] [--seed S] [--cp | --pixel X,Y | --xor | --owen2 | --owen4]
 generators:
   1-D (prints `set index u`):      vdc2 (bit reversal), vdc4 (base-4 radical inverse), stratified, random
   2-D (prints `set index u0 u1`):  sobol, pmj02, pmj02bn, stratified2d (N a square), random2d
   lattice (prints `set index b0 b1 b2`, exact decimals): lattice --count N (no other option)
+options:
+  --count N    the number of points of each set (required)
+  --sets K     the number of sets, each with its own randomization (default 1)
+  --seed S     the seed of the randomizations and random generators (default 0)
+  -h, --help   this text
 randomizations (one at most; set k of K gets its own parameter, derived from the seed):
-  --cp     Cranley-Patterson rotation by an offset from the seed
-  --pixel  Cranley-Patterson rotation by the blue-noise tile at pixel X,Y
-           (set k reads tile dimension k; 2-D: dimensions 2k and 2k+1)
-  --xor    random digit scrambling
-  --owen2  Owen scrambling, base 2
-  --owen4  nested uniform scrambling, base 4
-values are u32 samples (u / 2^32); --sets defaults to 1, --seed to 0
+  --cp         Cranley-Patterson rotation by an offset from the seed
+  --pixel X,Y  Cranley-Patterson rotation by the blue-noise tile at pixel X,Y
+               (set k reads tile dimension k; 2-D: dimensions 2k and 2k+1)
+  --xor        random digit scrambling
+  --owen2      Owen scrambling, base 2
+  --owen4      nested uniform scrambling, base 4
+values are u32 samples (u / 2^32), in decimal; `map` reads these lines as they are
+(its samples are a line's last fields): `trisample points sobol --count 4 | trisample
+map square-root`, `trisample points lattice --count 4 | trisample invert basu-owen`
 --seed needs something to seed: vdc2, vdc4 and sobol are deterministic, so there it
-takes --cp, --xor, --owen2 or --owen4 (not --pixel, whose offsets come from the tile)";
+takes --cp, --xor, --owen2 or --owen4 (not --pixel, whose offsets come from the tile)
+",
+    include_str!("numbers_help.txt")
+);
 
 /// Every generator name, in the order the usage lists them.
 pub const GENERATORS: &[&str] = &[
@@ -48,12 +60,6 @@ pub const GENERATORS: &[&str] = &[
 /// (`--cp`, `--xor`, `--owen2`, `--owen4`) reads `--seed`.
 const DETERMINISTIC: &[&str] = &["vdc2", "vdc4", "sobol"];
 
-/// A bad command line (exit status 2) or a failed run (a failed write included).
-pub enum Error {
-    Usage(String),
-    Run(Failure),
-}
-
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Kind {
     Cp,
@@ -72,27 +78,9 @@ struct Options {
     explicit: Vec<&'static str>,
 }
 
-fn parse_number<T: std::str::FromStr>(flag: &str, value: Option<&&str>) -> Result<T, Error> {
-    let value = value.ok_or_else(|| Error::Usage(format!("{flag} needs a value")))?;
-    value.parse().map_err(|_| {
-        Error::Usage(format!(
-            "{flag} `{value}` is not a non-negative integer in range"
-        ))
-    })
-}
-
-fn parse(args: &[&str]) -> Result<Options, Error> {
-    let (generator, mut rest) = match args.split_first() {
-        Some((g, rest)) if !g.starts_with("--") => (g.to_string(), rest),
-        _ => {
-            return Err(Error::Usage(format!(
-                "missing the generator name; expected one of: {}",
-                GENERATORS.join(", ")
-            )));
-        }
-    };
+fn parse(args: &mut Args<'_>) -> Result<Options, Error> {
     let mut o = Options {
-        generator,
+        generator: String::new(),
         count: 0,
         sets: 1,
         seed: 0,
@@ -100,66 +88,83 @@ fn parse(args: &[&str]) -> Result<Options, Error> {
         pixel: None,
         explicit: Vec::new(),
     };
+    let mut generator = None;
     let mut count = None;
-    let set_kind = |o: &mut Options, k: Kind, flag: &str| {
-        if o.kind.is_some() {
-            Err(Error::Usage(format!(
-                "{flag}: only one randomization at a time"
-            )))
-        } else {
-            o.kind = Some(k);
-            Ok(())
-        }
-    };
-    while let Some((&flag, tail)) = rest.split_first() {
-        rest = tail;
-        match flag {
+    let u32_max = u64::from(u32::MAX);
+    while let Some(arg) = args.next()? {
+        let flag = match arg {
+            Next::Help => return Err(Error::Help),
+            Next::Value(v) if generator.is_none() && v == "help" => return Err(Error::Help),
+            Next::Value(v) if generator.is_none() => {
+                if !GENERATORS.contains(&v.as_str()) {
+                    return Err(args.error(format!(
+                        "unknown generator {}; expected one of: {}",
+                        shown(&v),
+                        GENERATORS.join(", ")
+                    )));
+                }
+                generator = Some(v);
+                continue;
+            }
+            Next::Value(v) => return Err(args.unexpected(&v)),
+            Next::Flag(f) => f,
+        };
+        let kind = match flag.as_str() {
             "--count" => {
-                count = Some(parse_number::<u32>(flag, rest.first())?);
-                rest = &rest[1..];
+                count = Some(narrow(args.number(&flag, u32_max)?));
                 o.explicit.push("--count");
+                None
             }
             "--sets" => {
-                o.sets = parse_number(flag, rest.first())?;
-                rest = &rest[1..];
+                o.sets = narrow(args.number(&flag, u32_max)?);
                 o.explicit.push("--sets");
+                None
             }
             "--seed" => {
-                o.seed = parse_number(flag, rest.first())?;
-                rest = &rest[1..];
+                o.seed = narrow(args.number(&flag, u32_max)?);
                 o.explicit.push("--seed");
+                None
             }
             "--pixel" => {
-                let value = rest
-                    .first()
-                    .ok_or_else(|| Error::Usage("--pixel needs X,Y".into()))?;
-                let (x, y) = value
-                    .split_once(',')
-                    .and_then(|(x, y)| Some((x.parse().ok()?, y.parse().ok()?)))
-                    .ok_or_else(|| {
-                        Error::Usage(format!("--pixel `{value}` is not X,Y (two u32)"))
-                    })?;
-                rest = &rest[1..];
-                set_kind(&mut o, Kind::Cp, flag)?;
-                o.pixel = Some((x, y));
+                let value = args.value(&flag)?;
+                let (x, y) = value.split_once(',').ok_or_else(|| {
+                    args.error(format!("--pixel {} is not X,Y (two u32)", shown(&value)))
+                })?;
+                let coordinate = |c: &str| parse_u32(c, "a valid --pixel coordinate");
+                o.pixel = Some((
+                    coordinate(x).map_err(|e| args.error(e))?,
+                    coordinate(y).map_err(|e| args.error(e))?,
+                ));
+                Some(Kind::Cp)
             }
-            "--cp" => set_kind(&mut o, Kind::Cp, flag)?,
-            "--xor" => set_kind(&mut o, Kind::Xor, flag)?,
-            "--owen2" => set_kind(&mut o, Kind::Owen2, flag)?,
-            "--owen4" => set_kind(&mut o, Kind::Owen4, flag)?,
-            other => return Err(Error::Usage(format!("unknown option `{other}`"))),
+            "--cp" => Some(Kind::Cp),
+            "--xor" => Some(Kind::Xor),
+            "--owen2" => Some(Kind::Owen2),
+            "--owen4" => Some(Kind::Owen4),
+            _ => return Err(args.unknown(&flag)),
+        };
+        if let Some(k) = kind
+            && o.kind.replace(k).is_some()
+        {
+            return Err(args.error(format!("{flag}: only one randomization at a time")));
         }
     }
-    o.count = count.ok_or_else(|| Error::Usage("--count N is required".into()))?;
+    o.generator = generator.ok_or_else(|| {
+        args.error(format!(
+            "missing the generator name; expected one of: {}",
+            GENERATORS.join(", ")
+        ))
+    })?;
+    o.count = count.ok_or_else(|| args.error("--count N is required"))?;
     // `--count 0` prints nothing, as the library's generators yield nothing (pmj02
     // refuses it below, as the library does: not a supported count).
     if o.sets == 0 {
-        return Err(Error::Usage("--sets must be at least 1".into()));
+        return Err(args.error("--sets must be at least 1"));
     }
     // A seed that nothing reads would silently print the seed-0 points: refuse it.
     let seeded = o.kind.is_some() && o.pixel.is_none();
     if DETERMINISTIC.contains(&o.generator.as_str()) && o.explicit.contains(&"--seed") && !seeded {
-        return Err(Error::Usage(format!(
+        return Err(args.error(format!(
             "--seed has no effect on {}: the generator is deterministic{}; add --cp, --xor, \
              --owen2 or --owen4 to randomize it with the seed, or drop --seed",
             o.generator,
@@ -171,6 +176,12 @@ fn parse(args: &[&str]) -> Result<Options, Error> {
         )));
     }
     Ok(o)
+}
+
+/// A value parsed with the `u32` range.
+#[allow(clippy::cast_possible_truncation)]
+fn narrow(v: u64) -> u32 {
+    v as u32
 }
 
 impl Options {
@@ -220,10 +231,8 @@ fn write_error(e: std::io::Error) -> Error {
     Error::Run(Failure::Output(e))
 }
 
-pub fn run(args: &[&str]) -> Result<(), Error> {
-    if args.iter().any(|a| matches!(*a, "--help" | "-h")) || args == ["help"] {
-        return crate::io::print_text(USAGE).map_err(Error::Run);
-    }
+/// `points` with its arguments.
+pub fn run(args: &mut Args<'_>) -> Result<(), Error> {
     let o = parse(args)?;
     let mut out = crate::io::stdout();
     let n = o.count;
@@ -244,16 +253,16 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
     match o.generator.as_str() {
         "lattice" => {
             if o.explicit.iter().any(|f| *f != "--count") || o.kind.is_some() {
-                return Err(Error::Usage(
-                    "lattice takes only --count (the construction is deterministic)".into(),
-                ));
+                return Err(
+                    args.error("lattice takes only --count (the construction is deterministic)")
+                );
             }
             let points = RotatedLattice::new(n).map_err(|e| match e {
-                GeneratorError::IndexOverflow => Error::Usage(format!(
+                GeneratorError::IndexOverflow => args.error(format!(
                     "lattice --count {n}: at most {} points",
                     trisample::generators::lattice::MAX_COUNT
                 )),
-                other => Error::Usage(other.to_string()),
+                other => args.error(other),
             })?;
             for (i, b) in points.enumerate() {
                 let [b0, b1, b2] = b.to_bits().map(exact_decimal_u0f32);
@@ -293,7 +302,7 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
         "stratified2d" => {
             let side = n.isqrt();
             if side * side != n {
-                return Err(Error::Usage(format!(
+                return Err(args.error(format!(
                     "stratified2d --count {n}: the count must be a square (an n x n grid)"
                 )));
             }
@@ -319,7 +328,7 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
             let count = n as usize;
             let words = pmj::scratch_words(count, variant);
             if words == 0 {
-                return Err(Error::Usage(format!(
+                return Err(args.error(format!(
                     "{} --count {n}: the count must be a power of two up to {}",
                     o.generator,
                     pmj::MAX_COUNT
@@ -334,8 +343,9 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
             }
         }
         other => {
-            return Err(Error::Usage(format!(
-                "unknown generator `{other}`; expected one of: {}",
+            return Err(args.error(format!(
+                "unknown generator {}; expected one of: {}",
+                shown(other),
                 GENERATORS.join(", ")
             )));
         }

@@ -8,6 +8,7 @@
 //! once to warm up, then `REPEATS` times; the best repetition is reported (the least
 //! disturbed by other load on the machine). The last line is `ns_per_sample X`.
 
+use crate::args::{Args, Error, Next, shown};
 use crate::io::Failure;
 use std::hint::black_box;
 use std::io::Write;
@@ -39,25 +40,22 @@ const DEFAULT_COUNT: u64 = 1 << 20;
 /// the same inputs as before the buffers were capped.
 const CHUNK: usize = 1 << 20;
 /// What `throughput --help` prints.
-pub const USAGE: &str = "usage: trisample throughput <mapping> [--count N]
-  time the library's slice form of <mapping> over N generated inputs (default 2^20, at
-  most 2^32; beyond 2^20 the same 2^20 inputs repeat, in fixed-size buffers), best of 7
-  runs; prints `mapping`, `count`, `best_of`, then `ns_per_sample X`
+pub const USAGE: &str = concat!(
+    "usage: trisample throughput <mapping> [--count N]
+time the library's slice form of <mapping> over N generated inputs, best of 7 runs;
+prints `mapping`, `count`, `best_of`, then `ns_per_sample X`
 mappings: basu-owen, basu-owen-f32, square-root, square-root-f32, low-distortion,
-  low-distortion-f32, arvo, spherical-basu-owen (these two on the octant)";
+  low-distortion-f32, arvo, spherical-basu-owen (these two on the octant)
+options:
+  --count N    the number of inputs, 1 to 2^32 (default 2^20; beyond 2^20 the same
+               2^20 inputs repeat, in fixed-size buffers)
+  -h, --help   this text
+",
+    include_str!("numbers_help.txt")
+);
 /// The largest count (the buffers do not grow with it; the time does).
 const MAX_COUNT: u64 = 1 << 32;
 const REPEATS: usize = 7;
-
-/// A bad command line (exit status 2) or a failed write.
-pub enum Error {
-    Usage(String),
-    Run(Failure),
-}
-
-fn usage_error(message: String) -> Error {
-    Error::Usage(message)
-}
 
 /// Calls `f(len)` on chunks of at most `chunk` points that add up to `count`.
 #[inline(always)]
@@ -70,30 +68,40 @@ fn chunks(count: u64, chunk: usize, mut f: impl FnMut(usize)) {
     }
 }
 
-/// `args` are what follows `throughput`.
-pub fn run(args: &[&str]) -> Result<(), Error> {
-    let (mapping, rest) = args.split_first().ok_or_else(|| {
-        usage_error(format!(
-            "throughput: name a mapping ({})",
+/// `throughput` with its arguments.
+pub fn run(args: &mut Args<'_>) -> Result<(), Error> {
+    let mut mapping: Option<String> = None;
+    let mut count = None;
+    while let Some(arg) = args.next()? {
+        match arg {
+            Next::Help => return Err(Error::Help),
+            Next::Value(v) if mapping.is_none() && v == "help" => return Err(Error::Help),
+            Next::Value(v) if mapping.is_none() => mapping = Some(v),
+            Next::Value(v) => return Err(args.unexpected(&v)),
+            Next::Flag(f) if f == "--count" => {
+                let n = args.number(&f, MAX_COUNT)?;
+                if n == 0 {
+                    return Err(args.error("--count must be at least 1"));
+                }
+                count = Some(n);
+            }
+            Next::Flag(f) => return Err(args.unknown(&f)),
+        }
+    }
+    let mapping = mapping.ok_or_else(|| {
+        args.error(format!(
+            "missing the mapping; expected one of: {}",
             MAPPINGS.join(", ")
         ))
     })?;
-    let count = match rest {
-        [] => DEFAULT_COUNT,
-        ["--count", n] => parse_count(n)?,
-        _ => {
-            return Err(usage_error(format!(
-                "throughput: unexpected arguments {rest:?}; usage: throughput <mapping> [--count N]"
-            )));
-        }
-    };
-    let mapping = &match *mapping {
+    let count = count.unwrap_or(DEFAULT_COUNT);
+    let mapping = &match mapping.as_str() {
         "uniform" => "square-root",
         "uniform-f32" => "square-root-f32",
         other => other,
     };
     if !MAPPINGS.contains(mapping) {
-        return Err(unknown(mapping)); // before generating a possibly large input
+        return Err(unknown(args, mapping)); // before generating a possibly large input
     }
     let mut rng = Pcg32::from_seed(0x7472_6973);
     // One u32 per point for the 1-D Basu–Owen maps, two for the 2-D ones.
@@ -175,7 +183,7 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
         "arvo" | "spherical-basu-owen" => {
             let octant =
                 SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
-                    .map_err(|e| usage_error(format!("throughput: {e}")))?;
+                    .map_err(|e| args.error(e))?;
             let mut out = vec![[0.0f32; 3]; chunk];
             if *mapping == "arvo" {
                 let pairs: Vec<[f32; 2]> = samples
@@ -200,9 +208,9 @@ pub fn run(args: &[&str]) -> Result<(), Error> {
                 })
             }
         }
-        other => return Err(unknown(other)),
+        other => return Err(unknown(args, other)),
     };
-    status.map_err(|e| usage_error(format!("throughput: {e}")))?;
+    status.map_err(|e| args.error(e))?;
     let mut out = crate::io::stdout();
     let write = |out: &mut dyn Write| -> std::io::Result<()> {
         writeln!(out, "mapping {mapping}")?;
@@ -226,18 +234,10 @@ fn f32_loop(pairs: &[[f32; 2]], out: &mut [[f32; 3]], map: impl Fn([f32; 2]) -> 
     }
 }
 
-fn unknown(mapping: &str) -> Error {
-    usage_error(format!(
-        "throughput: unknown mapping '{mapping}'; expected one of: {}",
+fn unknown(args: &Args<'_>, mapping: &str) -> Error {
+    args.error(format!(
+        "unknown mapping {}; expected one of: {}",
+        shown(mapping),
         MAPPINGS.join(", ")
     ))
-}
-
-fn parse_count(n: &str) -> Result<u64, Error> {
-    match n.parse::<u64>() {
-        Ok(c) if (1..=MAX_COUNT).contains(&c) => Ok(c),
-        _ => Err(usage_error(format!(
-            "throughput: --count must be an integer from 1 to {MAX_COUNT}, got `{n}`"
-        ))),
-    }
 }

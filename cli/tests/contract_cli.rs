@@ -1,5 +1,5 @@
 //! The CLI's runner of the contract suite (`tests/contract/README.md`): every case of
-//! `tests/contract/cases.txt` whose op the `sample` tool has, run through the tool as a
+//! `tests/contract/cases.txt` whose op the `trisample` tool has, run through the tool as a
 //! user runs it, with the outcome the table gives, and the same outputs as the crate.
 //!
 //! | op | how the tool runs it |
@@ -9,9 +9,9 @@
 //! | `spherical_solid_angle` | `trisample map spherical --tri "<args>"`: its errors (the tool prints no solid angle, so the `value` cases do not apply) |
 //! | `van_der_corput4`, `sobol02`, `pmj02` | `trisample points vdc4 / sobol / pmj02 --count <arg>` |
 //!
-//! An `error` on a stdin line is exit status 1, one line `line N: ...` on stderr and
-//! nothing on stdout for that line (checked after a good line, so the error must name
-//! line 2 and the good line's output must come through). An `error` in a command-line
+//! An `error` on a stdin line is exit status 1, one line `trisample: <stdin>: line N:
+//! ...` on stderr and nothing on stdout for that line (checked after a good line, so
+//! the error must name line 2 and the good line's output must come through). An `error` in a command-line
 //! argument (`--tri`, `--count`) is the tool's usage error: status 2, the message on
 //! stderr, nothing on stdout. `words` must match exactly, and equal the crate's.
 
@@ -203,7 +203,7 @@ fn run_line_op(c: &Case, command: &str, good: (&str, &str)) -> Result<Vec<u32>, 
             assert_eq!(stdout, format!("{}\n", good.1), "{}: stdout", c.id);
             assert_eq!(stderr.lines().count(), 1, "{}: one line: {stderr}", c.id);
             assert!(
-                stderr.starts_with("line 2: "),
+                stderr.starts_with("trisample: <stdin>: line 2: "),
                 "{}: names line 2: {stderr}",
                 c.id
             );
@@ -323,7 +323,7 @@ fn run_case(c: &Case) -> Ran {
                 .expect_err(&format!("{}: expected error {kind}", c.id));
             let first = message.lines().next().unwrap_or("");
             assert!(
-                first.starts_with("--tri: "),
+                first.starts_with("trisample: map spherical: --tri: "),
                 "{}: names --tri: {message}",
                 c.id
             );
@@ -364,7 +364,11 @@ fn run_case(c: &Case) -> Ran {
             let got = run_args(c, &["points", generator, "--count", count]);
             match (expect_error(c), got) {
                 (Some(_), Err(message)) => {
-                    assert!(message.starts_with("points: "), "{}: {message}", c.id);
+                    assert!(
+                        message.starts_with("trisample: points: "),
+                        "{}: {message}",
+                        c.id
+                    );
                     assert!(
                         message.contains("--count") || message.contains("count"),
                         "{}: {message}",

@@ -102,32 +102,32 @@ fn malformed_lines_stop_with_the_line_number_and_status_1() {
         (
             &["map", "square-root"][..],
             "1 2\n3\n",
-            "line 2: expected 2 value(s), found 1",
+            "trisample: <stdin>: line 2: expected 2 value(s)",
         ),
         (
             &["map", "low-distortion"][..],
             "1 4294967296\n",
-            "line 1: `4294967296` is out of range",
+            "trisample: <stdin>: line 1: `4294967296` is not a sample: out of range",
         ),
         (
             &["invert", "square-root"][..],
             "0.5 0.5 0.5\n",
-            "line 1: b0 + b1 + b2 is not exactly 1",
+            "trisample: <stdin>: line 1: b0 + b1 + b2 is not exactly 1",
         ),
         (
             &["map", "spherical", "--tri", TRI][..],
             "1 x\n",
-            "line 1: `x` is not a decimal u32",
+            "trisample: <stdin>: line 1: `x` is not a sample: not an integer",
         ),
         (
             &["invert", "spherical", "--tri", TRI][..],
             "0 0 0\n",
-            "line 1: the zero vector",
+            "trisample: <stdin>: line 1: the zero vector",
         ),
         (
             &["invert", "spherical-basu-owen", "--tri", TRI][..],
             "1 NaN 0\n",
-            "line 1: `NaN` is not finite",
+            "trisample: <stdin>: line 1: `NaN` is not finite",
         ),
     ] {
         let o = run(args, input);
@@ -148,7 +148,7 @@ fn bad_triangles_are_usage_errors() {
         let o = run(&["map", "spherical", "--tri", tri], "0 0\n");
         assert_eq!(o.status.code(), Some(2), "{tri}");
         assert!(
-            String::from_utf8_lossy(&o.stderr).starts_with("--tri: "),
+            String::from_utf8_lossy(&o.stderr).starts_with("trisample: map spherical: --tri: "),
             "{tri}"
         );
         assert!(o.stdout.is_empty());

@@ -283,7 +283,7 @@ fn every_malformed_obj_line_is_named() {
             "f32-overflow",
             "v 0 0 1e39\n".into(),
             1,
-            "`1e39` is not finite",
+            "`1e39` is out of the f32 range",
         ),
         ("texcoord-word", format!("{v}vt 0 x\n"), 4, "`x`"),
         (
@@ -396,7 +396,7 @@ fn every_malformed_obj_line_is_named() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{name}: {err}");
         assert!(
-            err.starts_with(&format!("{path}: line {line}: ")),
+            err.starts_with(&format!("trisample: {path}: line {line}: ")),
             "{name}: want line {line}: {err}"
         );
         assert!(err.contains(detail), "{name}: want `{detail}`: {err}");

@@ -215,7 +215,7 @@ fn baselines_print_what_was_asked() {
 fn bad_arguments_are_explained_with_a_nonzero_exit() {
     for (args, needle) in [
         (&["vdc4"][..], "--count N is required"),
-        (&["vdc4", "--count", "x"], "not a non-negative integer"),
+        (&["vdc4", "--count", "x"], "`x` is not a valid --count"),
         (&["pmj02", "--count", "0"], "power of two"),
         (&["vdc4", "--count", "4", "--sets", "0"], "at least 1"),
         (&["nope", "--count", "4"], "unknown generator"),

@@ -62,49 +62,53 @@ fn malformed_lines_are_reported_with_their_number_and_a_failure_status() {
         (
             &["map", "basu-owen"][..],
             "5\nabc\n",
-            "line 2: `abc` is not a decimal u32",
+            "trisample: <stdin>: line 2: `abc` is not a sample: not an integer",
         ),
         (
             &["map", "basu-owen"][..],
             "4294967296\n",
-            "line 1: `4294967296` is out of range",
+            "trisample: <stdin>: line 1: `4294967296` is not a sample: out of range",
         ),
         (
             &["map", "basu-owen"][..],
             "-1\n",
-            "line 1: `-1` is not a decimal u32",
+            "trisample: <stdin>: line 1: `-1` is not a sample: it has a sign",
         ),
-        (&["map", "basu-owen"][..], "1\n\n", "line 2: empty line"),
+        (
+            &["map", "basu-owen"][..],
+            "1\n\n",
+            "trisample: <stdin>: line 2: empty line",
+        ),
         (
             &["map", "basu-owen"][..],
             "1 2\n",
-            "line 1: expected 1 value(s), found 2",
+            "trisample: <stdin>: line 1: expected 1 value(s), or `set index` and 1",
         ),
         (
             &["invert", "basu-owen"][..],
             "0.5 0.25 0.5\n",
-            "line 1: b0 + b1 + b2 is not exactly 1",
+            "trisample: <stdin>: line 1: b0 + b1 + b2 is not exactly 1",
         ),
         (
             &["invert", "basu-owen"][..],
             "1 0 0\n",
-            "line 1: the point is a vertex",
+            "trisample: <stdin>: line 1: the point is a vertex",
         ),
         (
             &["invert", "basu-owen"][..],
             "0.5 x 0.5\n",
-            "line 1: `x` is not a decimal number",
+            "trisample: <stdin>: line 1: `x` is not a decimal number",
         ),
         (
             &["invert", "basu-owen"][..],
             "1.5 0 0\n",
-            "line 1: `1.5` is greater than 1",
+            "trisample: <stdin>: line 1: `1.5` is greater than 1",
         ),
     ] {
         let out = run(args, input);
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{args:?} {input:?}: {stderr}");
-        assert!(stderr.contains(needle), "{args:?} {input:?}: {stderr}");
+        assert!(stderr.starts_with(needle), "{args:?} {input:?}: {stderr}");
     }
     let usage = run(&["map", "no-such-mapping"], "");
     assert_eq!(usage.status.code(), Some(2));
@@ -120,7 +124,7 @@ fn usage_errors_name_what_was_wrong_and_exit_2() {
         (&[][..], "missing the command; expected one of: map, invert"),
         (
             &["frob"],
-            "unknown command 'frob'; expected one of: map, invert",
+            "unknown command `frob`; expected one of: map, invert",
         ),
         (
             &["map"],
@@ -129,25 +133,26 @@ fn usage_errors_name_what_was_wrong_and_exit_2() {
         (&["invert"], "invert: missing the mapping"),
         (
             &["map", "basu"],
-            &*format!("map: unknown mapping 'basu'; expected one of: {mappings}"),
+            &*format!("map: unknown mapping `basu`; expected one of: {mappings}"),
         ),
-        (&["invert", "unifrom"], "invert: unknown mapping 'unifrom'"),
+        (&["invert", "unifrom"], "invert: unknown mapping `unifrom`"),
         (
             &["map", "basu-owen", "--count", "4"],
-            "map basu-owen: unexpected argument '--count'",
+            "map basu-owen: unknown option `--count`",
         ),
         (&["map", "spherical"], "map spherical: missing --tri"),
         (&["invert", "spherical", "--tri"], "--tri needs a value"),
         (
             &["map", "spherical-basu-owen", "--tri", tri, "x"],
-            "unexpected argument 'x' after --tri",
+            "map spherical-basu-owen: unexpected argument `x`",
         ),
-        (&["map", "spherical", "--tr", tri], "unknown option '--tr'"),
+        (&["map", "spherical", "--tr", tri], "unknown option `--tr`"),
     ] {
         let out = run(args, "");
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
         assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        assert!(stderr.starts_with("trisample: "), "{args:?}: {stderr}");
         // The reason comes first, and the usage is one command away, not 20 lines.
         assert!(stderr.lines().count() <= 2, "{args:?}: {stderr}");
         assert!(

@@ -54,7 +54,10 @@ fn bad_arguments_fail_with_a_message() {
         let out = run(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}: a usage error");
         let stderr = String::from_utf8(out.stderr).unwrap();
-        assert!(stderr.starts_with("throughput: "), "{args:?}: `{stderr}`");
+        assert!(
+            stderr.starts_with("trisample: throughput: "),
+            "{args:?}: `{stderr}`"
+        );
         assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
     }
 }

@@ -1,4 +1,4 @@
-//! Shared helpers of the CLI tests: running the `sample` example, and two plain
+//! Shared helpers of the CLI tests: running the `trisample` tool, and two plain
 //! references (copied from the library's `tests/common`, which this package does not
 //! share: the CLI is its own workspace member so that it builds without the library's
 //! test dependencies).
@@ -45,7 +45,12 @@ pub fn run_sample_tool(args: &[&str], stdin: &str) -> std::process::Output {
     child.wait_with_output().unwrap()
 }
 
-/// The `trisample` binary, which cargo builds for the package's integration tests.
+/// The `trisample` binary, which cargo builds for the package's integration tests, or
+/// the one `TRISAMPLE_CLI_UNDER_TEST` names (to run the tests against another build,
+/// such as an older release's, and see which of them it fails).
 pub fn sample_tool() -> std::path::PathBuf {
-    std::path::PathBuf::from(env!("CARGO_BIN_EXE_trisample"))
+    match std::env::var_os("TRISAMPLE_CLI_UNDER_TEST") {
+        Some(path) => path.into(),
+        None => std::path::PathBuf::from(env!("CARGO_BIN_EXE_trisample")),
+    }
 }
