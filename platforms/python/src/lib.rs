@@ -653,14 +653,13 @@ type ObjArrays<'py> = (Bound<'py, PyArray1<f32>>, Bound<'py, PyArray1<u32>>);
 /// An OBJ file's vertices (`3·V` float32) and triangles (`3·F` indices), as the CLI's
 /// `mesh` command reads it: `tobj` with triangulation (polygons fanned into consecutive
 /// triangles), line elements (`l`) not faces, the objects' positions concatenated in
-/// file order. A file tobj refuses is a `ValueError`; the CLI's line-by-line diagnosis
-/// is not repeated here (`Mesh` checks the values).
+/// file order. The file's bytes come from Python (`open(path, "rb")`, so that a missing
+/// file or a directory is Python's own `OSError` with its `filename`); a file tobj
+/// refuses is a `ValueError` whose message the Python side prefixes with the path. The
+/// CLI's line-by-line diagnosis is not repeated here (`Mesh` checks the values).
 #[pyfunction]
-fn read_obj<'py>(py: Python<'py>, path: std::path::PathBuf) -> PyResult<ObjArrays<'py>> {
-    let shown = path.display().to_string();
-    let bytes = std::fs::read(&path)?;
-    let text = String::from_utf8(bytes)
-        .map_err(|_| value_error(format!("path: {shown} is not UTF-8 text")))?;
+fn read_obj<'py>(py: Python<'py>, data: &[u8]) -> PyResult<ObjArrays<'py>> {
+    let text = std::str::from_utf8(data).map_err(|_| value_error("is not UTF-8 text"))?;
     // Line elements are not faces: tobj would make triangles of those with three or
     // more vertices (the CLI blanks them, keeping the line numbers).
     let text: String = text
@@ -681,16 +680,16 @@ fn read_obj<'py>(py: Python<'py>, path: std::path::PathBuf) -> PyResult<ObjArray
                 Err(tobj::LoadError::OpenFileFailed)
             })
         })
-        .map_err(|e| value_error(format!("path: {shown} is not a valid OBJ file ({e})")))?;
+        .map_err(|e| value_error(format!("is not a valid OBJ file ({e})")))?;
     let (mut positions, mut indices) = (Vec::new(), Vec::new());
     for m in &models {
-        let base = u32::try_from(positions.len() / 3)
-            .map_err(|_| value_error(format!("path: {shown} has too many vertices")))?;
+        let base =
+            u32::try_from(positions.len() / 3).map_err(|_| value_error("has too many vertices"))?;
         positions.extend_from_slice(&m.mesh.positions[..m.mesh.positions.len() / 3 * 3]);
         for &k in &m.mesh.indices[..m.mesh.indices.len() / 3 * 3] {
             indices.push(
                 base.checked_add(k)
-                    .ok_or_else(|| value_error(format!("path: {shown} has too many vertices")))?,
+                    .ok_or_else(|| value_error("has too many vertices"))?,
             );
         }
     }

@@ -17,7 +17,16 @@ raw ``U0.32`` coordinates, three that add up to exactly ``2^32``.
 
 Arguments are checked, never cast silently: a float where an integer belongs is a
 ``TypeError``, a value out of range a ``ValueError``, a face index past the vertices
-an ``IndexError``; each message names the argument.
+an ``IndexError``; each message names the argument. A masked array (``numpy.ma``) is a
+``TypeError`` wherever an array goes (its hidden data is never read); object arrays,
+lists of Python ints of any size, memoryviews and ``__array__`` objects are read
+exactly and checked as their values.
+
+>>> import numpy as np
+>>> trisample.basu_owen_sample(np.ma.masked_array([1, 2**40 + 5], mask=[0, 1]))
+Traceback (most recent call last):
+    ...
+TypeError: u is a masked array (numpy.ma.MaskedArray, 1 of 2 entries masked): ...
 """
 
 from __future__ import annotations
@@ -72,25 +81,121 @@ def _where(name, shape, flat_index):
     return f"{name}[{', '.join(str(int(i)) for i in index)}]"
 
 
-def _array(name, x):
-    """``x`` as a numpy array (no copy for an array), or a ValueError naming it."""
-    if isinstance(x, np.ndarray):
-        return x
+def _max_dims():
+    """numpy's limit on the number of axes of an array (64 in numpy 2, 32 before)."""
+    for n in (64, 32):
+        try:
+            np.empty((1,) * n, dtype=np.uint8)
+            return n
+        except ValueError:
+            pass
+    return 32
+
+
+_MAX_DIMS = _max_dims()
+_PLAIN = (int, float, complex, str, bytes)
+
+
+def _masked_error(name, x, how="is"):
+    """The TypeError for a masked array (numpy.ma) given as ``name``."""
+    mask = np.ma.getmaskarray(x)
+    return TypeError(
+        f"{name} {how} a masked array (numpy.ma.MaskedArray, {int(mask.sum())} of {mask.size} "
+        "entries masked): a masked entry has no value, and its hidden data is not read; "
+        f"pass {name}.filled(value) or np.asarray({name}) (the data, masked entries "
+        "included) to say which values are meant"
+    )
+
+
+def _refuse_masked(name, x):
+    if isinstance(x, np.ma.MaskedArray):
+        raise _masked_error(name, x)
+
+
+def _refuse_masked_inside(name, x, depth=0):
+    """A masked array (or an ``__array__`` object giving one) anywhere in nested lists
+    and tuples: numpy would read its data, masked entries included."""
+    if depth > _MAX_DIMS:
+        return  # too deep for numpy: np.asarray refuses it
+    for v in x:
+        if type(v) in _PLAIN or type(v) is np.ndarray:
+            continue
+        if isinstance(v, (list, tuple)):
+            _refuse_masked_inside(name, v, depth + 1)
+        elif isinstance(v, np.ma.MaskedArray) or (
+            hasattr(v, "__array__") and isinstance(_asanyarray(name, v), np.ma.MaskedArray)
+        ):
+            raise TypeError(
+                f"{name} holds a masked array (numpy.ma.MaskedArray): a masked entry has "
+                "no value, and its hidden data is not read; fill it first (.filled(value))"
+            )
+
+
+def _asanyarray(name, x):
     try:
         with warnings.catch_warnings():
             # numpy < 1.24 makes an object array of a ragged list, with this warning.
             warnings.simplefilter("error", _RAGGED)
-            return np.asarray(x)
-    except (ValueError, TypeError, _RAGGED) as e:
+            return np.asanyarray(x)
+    except (ValueError, TypeError, OverflowError, _RAGGED) as e:
         raise ValueError(f"{name}: not an array of numbers ({e})") from None
 
 
-def _integers(name, x, lo, hi, what, error=ValueError):
+def _array(name, x, grow=0):
+    """``x`` as a plain numpy array (no copy for an array), the one conversion of every
+    array argument: a masked array (numpy.ma, also one an ``__array__`` method returns
+    or one inside a list) is a TypeError naming ``name``; another ndarray subclass
+    (np.matrix, np.memmap) is read as the plain array it holds; lists, tuples, buffers
+    (memoryview, bytearray, array.array) and ``__array__`` objects go through
+    ``np.asanyarray`` (a failure is a ValueError naming ``name``); an array whose result
+    would have more axes than numpy allows (``grow`` more than ``x``) is a ValueError."""
+    _refuse_masked(name, x)
+    if isinstance(x, np.ndarray):
+        a = x if type(x) is np.ndarray else np.asarray(x)
+    else:
+        interface = getattr(x, "__array_interface__", None)
+        if isinstance(interface, dict) and interface.get("mask") is not None:
+            raise TypeError(
+                f"{name} has a mask (its __array_interface__ has one, which numpy ignores): "
+                "a masked entry has no value; pass the filled values"
+            )
+        if isinstance(x, (list, tuple)):
+            _refuse_masked_inside(name, x)
+        a = _asanyarray(name, x)
+        if isinstance(a, np.ma.MaskedArray):
+            raise _masked_error(name, a, f"({type(x).__name__}) gives")
+        a = np.asarray(a)
+    if a.ndim + grow > _MAX_DIMS:
+        raise ValueError(
+            f"{name} has {a.ndim} axes: the result would have {a.ndim + grow}, more than "
+            f"numpy's {_MAX_DIMS}"
+        )
+    return a
+
+
+def _all_integers(x):
+    """``x`` (a list or tuple numpy made floats of) as an object array if every value
+    in it is an integer (``[-1, 2**63]`` is float64 to numpy), else None."""
+    try:
+        o = np.array(x, dtype=object)
+    except (ValueError, TypeError, OverflowError):
+        return None
+    flat = o.ravel()
+    ok = all(isinstance(v, numbers.Integral) and not isinstance(v, (bool, np.bool_)) for v in flat)
+    return o if ok and flat.size else None
+
+
+def _integers(name, x, lo, hi, what, error=ValueError, grow=0):
     """An integer array of any dtype (or a list of ints) with every value in
     ``lo..=hi``, as a C-contiguous ``uint32`` array of the same shape. Floats, booleans,
     strings and other objects are a TypeError; values out of range ``error``."""
-    a = _array(name, x)
+    a = _array(name, x, grow)
     kind = a.dtype.kind
+    if kind == "f" and isinstance(x, (list, tuple)):
+        # Python ints numpy could not hold in one integer dtype: checked exactly.
+        o = _all_integers(x)
+        if o is not None:
+            a, kind = o, "O"
     if a.dtype == np.uint32 and lo == 0 and hi == _U32_MAX:
         return np.asarray(a, order="C")
     if kind == "O":
@@ -122,16 +227,16 @@ def _integers(name, x, lo, hi, what, error=ValueError):
     return np.asarray(a, dtype=np.uint32, order="C")
 
 
-def _u32_words(name, x, what="samples are integers in 0..2^32 (u / 2^32, uint32)"):
-    return _integers(name, x, 0, _U32_MAX, what)
+def _u32_words(name, x, what="samples are integers in 0..2^32 (u / 2^32, uint32)", grow=0):
+    return _integers(name, x, 0, _U32_MAX, what, grow=grow)
 
 
-def _floats32(name, x):
+def _floats32(name, x, grow=0):
     """A float array as ``(original, C-contiguous float32)``: float64 is rounded to the
     nearest float32 (the one conversion of the _f32 forms); integers and everything
     else are a TypeError. NaN and infinity are found by the native loop
     (:func:`_not_finite`)."""
-    a = _array(name, x)
+    a = _array(name, x, grow)
     if a.dtype == np.float32:
         return a, np.asarray(a, order="C")
     if a.size == 0 and a.dtype.kind in "biuf":
@@ -153,6 +258,7 @@ def _trailing(name, a, n, what):
 
 def _int(name, x, lo, hi, what):
     """A Python integer in ``lo..=hi`` (ints and numpy integers; not bool, not float)."""
+    _refuse_masked(name, x)
     if isinstance(x, (bool, np.bool_)):
         raise TypeError(f"{name} must be an integer, got {x!r}")
     try:
@@ -201,7 +307,7 @@ def _not_finite(name, original, converted, row, width):
 
 def _sample(family, u, width):
     if width == 1:
-        a = _u32_words("u", u)
+        a = _u32_words("u", u, grow=1)
         shape = a.shape
     else:
         a = _u32_words("u", u)
@@ -224,7 +330,7 @@ def _invert(family, b, width):
 
 
 def _sample_f32(family, u, width):
-    orig, a = _floats32("u", u)
+    orig, a = _floats32("u", u, grow=1 if width == 1 else 0)
     if width == 1:
         shape = a.shape
     else:
@@ -425,8 +531,19 @@ def _randomization(randomization, seed, what):
     return randomization, seed
 
 
+# The most points one call of van_der_corput4 or sobol02 returns (a 4 GiB or 8 GiB
+# array): checked before anything is allocated. The sequences have 2^32 points; a
+# longer run is made in pieces (``start``).
+_MAX_POINTS = 1 << 30
+
+
 def _start_count(start, count):
     n = _count(count)
+    if n > _MAX_POINTS:
+        raise ValueError(
+            f"count = {n} is more than one call returns: at most 2^30 = {_MAX_POINTS} points "
+            "a call; take a longer run in pieces with start="
+        )
     i = _int("start", start, 0, _U32_MAX, "a start index is an integer in 0..2^32")
     if i + n > 1 << 32:
         raise ValueError(
@@ -435,13 +552,25 @@ def _start_count(start, count):
     return i, n
 
 
+def _output(name, n, shape):
+    """An empty uint32 output array, or a MemoryError naming ``name``."""
+    try:
+        return np.empty(shape, dtype=np.uint32)
+    except MemoryError:
+        raise MemoryError(
+            f"{name} = {n}: the output, {4 * int(np.prod(shape))} bytes, could not be "
+            "allocated; take fewer points a call (start= picks up where a piece ended)"
+        ) from None
+
+
 def van_der_corput4(count, *, randomization=None, seed=0, start=0):
     """``count`` points of the base-4 van der Corput sequence (uint32 samples), from
     index ``start`` (default 0), randomized by ``randomization`` (None,
     ``"cranley-patterson"``, ``"xor"``, ``"owen2"`` or ``"owen4"``) with parameter
     ``seed`` (a u32; a seed without a randomization is a ``ValueError``).
 
-    ``count``: an integer, ``start + count <= 2^32``. Through :func:`basu_owen_sample`,
+    ``count``: an integer in ``0..=2^30`` (the most points a call returns, 4 GiB),
+    ``start + count <= 2^32``. Through :func:`basu_owen_sample`,
     the first ``4^k`` points fall one in each level-``k`` sub-triangle (with
     ``"owen4"`` too). A long sequence can be made in pieces: ``start`` picks up where
     the last piece ended.
@@ -456,7 +585,7 @@ def van_der_corput4(count, *, randomization=None, seed=0, start=0):
     """
     i, n = _start_count(start, count)
     r, s = _randomization(randomization, seed, "van_der_corput4")
-    out = np.empty(n, dtype=np.uint32)
+    out = _output("count", n, (n,))
     _trisample.van_der_corput4(r, s, i, out)
     return out
 
@@ -464,7 +593,8 @@ def van_der_corput4(count, *, randomization=None, seed=0, start=0):
 def sobol02(count, *, randomization=None, seed=0, start=0):
     """``count`` points of the Sobol' (0, 2) sequence from index ``start``, shape
     ``(count, 2)`` uint32, randomized as in :func:`van_der_corput4` (each dimension
-    with its own parameter derived from ``seed``).
+    with its own parameter derived from ``seed``). ``count`` as there: at most 2^30
+    points (8 GiB) a call.
 
     >>> import trisample
     >>> trisample.sobol02(4).tolist()
@@ -472,7 +602,7 @@ def sobol02(count, *, randomization=None, seed=0, start=0):
     """
     i, n = _start_count(start, count)
     r, s = _randomization(randomization, seed, "sobol02")
-    out = np.empty((n, 2), dtype=np.uint32)
+    out = _output("count", n, (n, 2))
     _trisample.sobol02(r, s, i, out.reshape(-1))
     return out
 
@@ -509,6 +639,16 @@ def _vertices(x):
     if a.ndim != 2 or a.shape[1] != 3:
         raise ValueError(f"vertices must have shape (V, 3), got shape {a.shape}")
     kind = a.dtype.kind
+    if kind == "f" and isinstance(x, (list, tuple)):
+        # Python ints numpy made floats of (beside a float, a negative number or one past
+        # int64): each must be exactly a float32, as an integer array's must.
+        o = np.array(x, dtype=object)
+        for k, v in enumerate(o.ravel()):
+            if isinstance(v, numbers.Integral) and abs(int(v)) > 1 << 24 and int(np.float32(v)) != v:
+                raise ValueError(
+                    f"vertices[{k // 3}] = {o[k // 3].tolist()} is not exactly a float32 "
+                    "(integer coordinates beyond 2^24): pass floats"
+                )
     if kind == "f":
         finite = np.isfinite(a)
         if not finite.all():
@@ -522,12 +662,15 @@ def _vertices(x):
         return b
     if kind in "iu":
         b = a.astype(np.float32)
-        if a.size and not (b.astype(np.float64) == a).all():
-            v = int(np.flatnonzero(~(b.astype(np.float64) == a).all(axis=1))[0])
-            raise ValueError(
-                f"vertices[{v}] = {a[v].tolist()} is not exactly a float32 "
-                "(integer coordinates beyond 2^24): pass floats"
-            )
+        # |x| <= 2^24 is exact in float32; a larger one is compared as Python ints (a
+        # float64 comparison would round 2^53 + 1 and 2^64 - 1 as float32 does).
+        for k in np.flatnonzero(((a > 1 << 24) | (a < -(1 << 24))).ravel()):
+            if int(a.ravel()[k]) != int(b.ravel()[k]):
+                v = int(k) // 3
+                raise ValueError(
+                    f"vertices[{v}] = {a[v].tolist()} is not exactly a float32 "
+                    "(integer coordinates beyond 2^24): pass floats"
+                )
         return np.asarray(b, order="C")
     raise TypeError(f"vertices must hold floats (float32 or float64), got dtype {a.dtype}")
 
@@ -539,7 +682,7 @@ def _faces(x, vertex_count):
     hi = min(vertex_count - 1, _U32_MAX)
     return _integers(
         "faces",
-        a,
+        x,  # not a: a list numpy made floats of is checked as the integers it holds
         0,
         hi,
         f"a face index is an integer in 0..{vertex_count} (the vertex count)",
@@ -554,8 +697,10 @@ def read_obj(path):
     consecutive triangles, line elements (``l``) not faces, the objects one after
     another. ``Mesh(*read_obj(path))`` then samples the CLI's points for that file.
 
-    A missing file is an ``OSError`` (``FileNotFoundError``), a file the OBJ reader
-    refuses a ``ValueError``; the values are checked by :class:`Mesh`.
+    A file that cannot be opened is the ``OSError`` ``open(path, "rb")`` gives
+    (``FileNotFoundError``, ``IsADirectoryError``, ``PermissionError``: the message and
+    the exception's ``filename`` name the path), a file the OBJ reader refuses a
+    ``ValueError`` naming the path; the values are checked by :class:`Mesh`.
 
     >>> import os, tempfile, trisample
     >>> with tempfile.TemporaryDirectory() as d:
@@ -572,7 +717,15 @@ def read_obj(path):
         raise TypeError(
             f"path must be a str, bytes or os.PathLike, got {type(path).__name__}"
         ) from None
-    vertices, faces = _trisample.read_obj(p)
+    try:
+        with open(p, "rb") as f:
+            data = f.read()
+    except ValueError as e:  # a NUL in the path
+        raise ValueError(f"path: {p!r} cannot be opened ({e})") from None
+    try:
+        vertices, faces = _trisample.read_obj(data)
+    except ValueError as e:
+        raise ValueError(f"path: {p} {e}") from None
     return vertices.reshape(-1, 3), faces.astype(np.int64).reshape(-1, 3)
 
 

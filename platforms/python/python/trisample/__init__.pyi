@@ -12,7 +12,8 @@ _U32 = npt.NDArray[np.uint32]
 _F32 = npt.NDArray[np.float32]
 _Int = Union[int, np.integer]
 # Samples and raw words: any integer array (or nested lists of ints) with values in
-# 0..2^32; floats are refused (TypeError), never cast.
+# 0..2^32; floats are refused (TypeError), never cast, and so is a masked array
+# (numpy.ma), whatever its mask.
 _Words = npt.ArrayLike
 # The _f32 forms: float32, or float64 rounded to the nearest float32.
 _Floats = npt.ArrayLike
