@@ -116,9 +116,10 @@ impl SphericalTriangle {
     ///
     /// Cost: the inverse is computed in `f64`. On a triangle that
     /// [`uses_f32_fast_path`](Self::uses_f32_fast_path), each call first builds the `f64`
-    /// setup that [`new_precise`](Self::new_precise) keeps (on a Cortex-M4F about 57,600
-    /// instructions per call against 31,800, `bash platforms/cortex-m-cost.sh`): build the
-    /// triangle with `new_precise` when it is inverted more often than it is sampled.
+    /// setup that [`new_precise`](Self::new_precise) keeps (about 1.8 times the cost of
+    /// inverting a `new_precise` triangle; measurements in `docs/spherical-accuracy.md`):
+    /// build the triangle with `new_precise` when it is inverted more often than it is
+    /// sampled.
     #[must_use]
     pub fn invert(&self, w: [f32; 3]) -> [f32; 2] {
         self.invert_f64(w).map(to_unit_f32)

@@ -1,6 +1,5 @@
-//! The `f32` fast path of Arvo's map for well-conditioned triangles (see the [module
-//! docs](super) and `docs/spherical-accuracy.md` for the selection rule and the
-//! derivation of its bound).
+//! The `f32` fast path of Arvo's map for well-conditioned triangles (the selection
+//! rule and the derivation of its bounds are in the [module docs](super#the-f32-fast-path)).
 //!
 //! The construction is the `f64` one with every transcendental but one removed: the
 //! arc `b' = 2·atan2(y, x)` is never formed, since `c'` needs only `cos b'` and
@@ -57,7 +56,7 @@ fn two_product(x: f32, y: f32) -> (f32, f32) {
 /// `a × b` of unit `f32` vectors, each component within `2.01·2^-24` of the exact
 /// one (relative), plus a few `2^-149` where a product underflows: each
 /// `a_j·b_k - a_k·b_j` is `(p1 - p2) + (e1 - e2)` from [`two_product`] (derivation in
-/// `docs/spherical-accuracy.md`).
+/// the [module docs](super#the-f32-fast-path)).
 fn cross_accurate(a: F3, b: F3) -> F3 {
     let component = |(x1, y1): (f32, f32), (x2, y2): (f32, f32)| {
         let ((p1, e1), (p2, e2)) = (two_product(x1, y1), two_product(x2, y2));
@@ -108,12 +107,16 @@ const MIN_CHORD_SQUARED: f32 = 1.0 / 262_144.0;
 const MIN_SUM_SQUARED: f32 = 1.0;
 
 /// `|a·(b×c)|` at least this times the longest chord squared: a fat triangle (its
-/// height at least about `2^-7` of its longest side), and a sign far above the
-/// rounding error of its `f32` evaluation (at most `24·2^-24` times the same).
-const MIN_FATNESS: f32 = 1.0 / 64.0;
+/// height at least about `2^-4` of its longest side), a sign far above the rounding
+/// error of its `f32` evaluation (at most `24·2^-24` times the same), and a solid angle
+/// within [`FAST_PATH_SOLID_ANGLE_BOUND`](super::FAST_PATH_SOLID_ANGLE_BOUND) (the
+/// cancellation in `a·((b - a)×(c - a))` grows as the inverse of this ratio).
+const MIN_FATNESS: f32 = 1.0 / 8.0;
 
-/// `|a·(b×c)| + 0.6·(1 + a·b + b·c + c·a)` at least this: `2π - Ω ≥ 1` (derivation in
-/// `docs/spherical-accuracy.md`).
+/// `|a·(b×c)| + 14.25·(1 + a·b + b·c + c·a)` at least this: `2π - Ω ≥ 3`
+/// (`14.25 > tan(3/2)`), which keeps the arc `ac` away from `-b` (`|c' + b|² ≥ 0.55`
+/// for every `c'` on it) as [`FAST_PATH_SAMPLE_BOUND`](super::FAST_PATH_SAMPLE_BOUND)
+/// needs (derivation in the [module docs](super#the-f32-fast-path)).
 const MIN_DEFICIT_MARGIN: f32 = 1.0 / 1024.0;
 
 /// The check's tolerance on `m·w` for each inward unit edge normal `m`: `8·2^-24`.
@@ -163,14 +166,14 @@ impl Fast {
         let well = chords.iter().all(|&x| x >= MIN_CHORD_SQUARED)
             && sums.iter().all(|&x| x >= MIN_SUM_SQUARED)
             && det.abs() >= MIN_FATNESS * longest
-            && det.abs() + 0.6 * denom >= MIN_DEFICIT_MARGIN;
+            && det.abs() + 14.25 * denom >= MIN_DEFICIT_MARGIN;
         if !well {
             return None;
         }
         let sign = if det > 0.0 { 1.0 } else { -1.0 };
         let y = det.abs();
         let area = 2.0 * libm::atan2f(y, denom);
-        // 2π - Ω ≥ 1 here: the difference loses nothing that matters.
+        // 2π - Ω ≥ 3 here: the difference loses nothing that matters.
         let deficit = core::f32::consts::TAU - area;
         let (n_ab, n_ac) = (cross(a, ab), cross(a, ac));
         let (l_ab, l_ac) = (libm::sqrtf(dot(n_ab, n_ab)), libm::sqrtf(dot(n_ac, n_ac)));
@@ -340,7 +343,7 @@ mod tests {
         );
         assert!(fast > total / 3, "{fast} of {total}");
         assert!(rejected * 1000 <= accepted, "{rejected} rejected");
-        assert!(worst < 1.5e-6, "{worst:e}");
+        assert!(worst <= super::super::FAST_PATH_SAMPLE_BOUND, "{worst:e}");
     }
 
     /// `new_precise` never takes the fast path, keeps `new`'s errors, and is `new`

@@ -31,7 +31,7 @@
 //! - the sign of `a·(b×c)`, which says which side of the arcs the triangle is, is
 //!   computed *exactly* (an expansion sum of the exact products of the `f32`
 //!   coordinates): near a hemisphere it is far below any rounding error, and a wrong
-//!   sign samples the other hemisphere (issue 16: up to 0.94 rad outside);
+//!   sign samples the other hemisphere (a fuzz finding put samples 0.94 rad outside);
 //! - Arvo's construction is ill-conditioned where the arc `ac` passes near `-b`. When a
 //!   side is longer than about 165.6° (its unit end points add up to less than 0.25),
 //!   the vertices are relabelled cyclically so that this side is `ac`; samples then
@@ -40,21 +40,96 @@
 //!
 //! # The `f32` fast path
 //!
-//! A well-conditioned triangle ([`uses_f32_fast_path`](SphericalTriangle::uses_f32_fast_path):
-//! every chord at least `2^-9`, every side at most 120°, `|a·(b×c)|` at least `2^-6`
-//! times the longest chord squared, `2π - Ω ≥ 1`; each tested in `f32` with margins far
-//! above its rounding error) has `f32` unit vertices normalized in `f32` and samples by
-//! the same construction in `f32` (no `atan2`, `asin` or `cos` of an arc: one
-//! `sin`/`cos` pair, two square roots). Each result is checked against the three edge
-//! planes (normals from exact products) with tolerance `8·2^-24`; one that fails is
-//! recomputed in `f64`. Its bound is therefore [`FAST_PATH_BOUND`] (`18·2^-24`); the
-//! derivation is in `docs/spherical-accuracy.md`. Its solid angle is `2·atan2f` in
-//! `f32`; its inverse runs the `f64` inverse on a setup rebuilt from the vertices.
+//! A well-conditioned triangle ([`uses_f32_fast_path`](SphericalTriangle::uses_f32_fast_path))
+//! has `f32` unit vertices normalized in `f32` and samples by the same construction in
+//! `f32` (no `atan2`, `asin` or `cos` of an arc: one `sin`/`cos` pair, two square roots).
+//! Its solid angle is `2·atan2f(|a·((b - a)×(c - a))|, 1 + a·b + b·c + c·a)` in `f32`;
+//! its inverse runs the `f64` inverse on a setup rebuilt from the vertices.
+//!
+//! **Selection**, computed in `f32` on the unit `f32` vertices (`u = 2^-24`; every
+//! margin is many times the rounding error of the quantity it tests, so what it
+//! guarantees holds exactly for those vertices):
+//!
+//! | test | guarantees |
+//! |---|---|
+//! | every chord `\|v_i - v_j\|² ≥ 2^-18` | sides `≥ 1.95·10^-3` (disjoint from the planar fallback); `sin` of a side `≥ 2^-9.1` |
+//! | every `\|v_i + v_j\|² ≥ 1` | sides `≤ 120°`: no relabelling, far from antipodal |
+//! | `\|a·(b×c)\| ≥ 2^-3·(longest chord)²` | the sign is exact (its `f32` error is at most `21u·(longest chord)²`); the triangle is fat (height `≳ 2^-4` of its longest side), which bounds the solid angle's error (below) |
+//! | `\|a·(b×c)\| + 14.25·(1 + a·b + b·c + c·a) ≥ 2^-10` | `2π - Ω ≥ 3`: with `d = 1 + a·b + b·c + c·a < 0`, `(2π - Ω)/2 = atan(\|det\|/\|d\|)` and `\|det\| > 14.25·\|d\| > tan(3/2)·\|d\|`; with `d ≥ 0`, `Ω ≤ π` |
 //!
 //! [`SphericalTriangle::new`] selects it; [`SphericalTriangle::new_precise`] never does
 //! (the `f64` path for every triangle, bit-identical on every target and to `new`
-//! before the fast path). The golden vectors record both: `spherical::*` lines through `new_precise`,
-//! `spherical::fast::*` lines through `new` for the triangles that take the fast path.
+//! before the fast path). The golden vectors record both: `spherical::*` lines through
+//! `new_precise`, `spherical::fast::*` lines through `new` for the triangles that take
+//! the fast path.
+//!
+//! Its three bounds (`u = 2^-24`, the triangle being the one of its `f32` unit
+//! [`vertices`](SphericalTriangle::vertices)):
+//!
+//! | bound | what |
+//! |---|---|
+//! | [`FAST_PATH_BOUND`] = `18u ≈ 1.07·10^-6` rad | how far outside the triangle a sample can be |
+//! | [`FAST_PATH_SAMPLE_BOUND`] = `40u ≈ 2.38·10^-6` rad | how far a sample can be from the exact map's sample of the same `u` |
+//! | [`FAST_PATH_SOLID_ANGLE_BOUND`] = `40u ≈ 2.38·10^-6` | the relative error of [`solid_angle`](SphericalTriangle::solid_angle), and so of [`pdf`](SphericalTriangle::pdf) `= 1/Ω` (plus its rounding) |
+//!
+//! **Containment** does not rest on an error analysis of the construction: every result
+//! is checked before it is returned, `fl(m̃_i·w) ≥ -T` with `T = 8u` for the three
+//! inward unit edge normals `m̃_i`, and `|fl(w·w) - 1| ≤ 2^-20`; a result that fails (or
+//! is NaN) is recomputed by the `f64` path. With `m` the exact unit normal of an edge
+//! plane and `ŵ = w/|w|`:
+//!
+//! - `m̃`: each component of `v_i × v_j` is `(p1 - p2) + (e1 - e2)` from Dekker's exact
+//!   products (`p + e = x·y`, Veltkamp's split, no FMA). When `p1 - p2` is exact
+//!   (Sterbenz) the error is `u·|n_k| + 2u²`; otherwise `|e1 - e2| ≤ 4u·|p1 - p2|` and it is
+//!   at most `2.01u·|n_k|`. With `|n| ≥ 2^-9.1` the `2u²` and underflow terms are below
+//!   `0.001u·|n|`, so the direction is within `2.01u`; `v/√fl(v·v)` adds `3.5u`:
+//!   `|m̃ - m| ≤ 5.6u < 6.6u`.
+//! - the check's dot product: `|fl(m̃·w) - m̃·w| ≤ γ3·|m̃|·|w| ≤ 3.0001u·|w|`.
+//! - `m·ŵ ≥ -T·(1 + 2^-19.9) - 3.0001u - 6.6u > -17.7u`, using `|w| ≥ 1 - 2^-20.9`.
+//!
+//! The triangle being fat and far from a hemisphere, `m_i·w ≥ -18u` is the
+//! `18u`-neighbourhood of the triangle and nothing else.
+//!
+//! **The sample** (to first order in `u`). The construction computes `c'` on the arc
+//! `a → c` (from `Ω' = u0·Ω`, `sin α`, `cos α`, `1 + a·b`, `|a×b|` and the tangent at
+//! `a`), then `w = (1 - 2u1·q)·b + √(u1·(1 - u1·q)/(1 - q))·e` with `d = c' - b`,
+//! `q = |d|²/4 = sin²(φ/2)` (`φ = |bc'|`) and `e = d - (d·b)·b`, `|e| = sin φ`. Two
+//! quantities set the conditioning:
+//!
+//! - `1 - q = |c' + b|²/4`, which `√(1 - q)` divides: an error `δq` of `q` moves `w`
+//!   by `sin θ·δq/(2(1 - q))` (`θ = |bw|`). `q` is a rounded sum of squares of
+//!   rounded differences, `δq ≤ 5u·q`. Over the triangles the rule selects (sides up to
+//!   120°, `2π - Ω ≥ 3`), `q ≤ 0.8625`: the arc `ac` comes closest to `-b` when
+//!   `|ab| = |bc| = 120°` and the deficit is at its limit (the maximum of `q` over the
+//!   arc, a maximization over the apex angle and the two sides at `b`; it grows to
+//!   `0.980` at a deficit of 1). So this term is at most `2.5u·0.8625/0.1375 ≤ 15.7u`.
+//! - `sin θ/sin φ ≤ 1.46`: an error of `c'` or of `e` across the arc `b → c'` turns
+//!   it by at most its size over `sin φ`, which moves `w` by that times `sin θ`; with
+//!   `θ ≤ φ` the ratio is at most 1 for `φ ≤ π/2`, and beyond it `sin φ = 2√(q(1 - q))
+//!   ≥ 2√(0.8625·0.1375) = 0.69`. An error along the arc moves `θ` by at most itself
+//!   (`dθ/dφ = √u1·cos(φ/2)/cos(θ/2) ≤ 1`). So the errors of `c'` (`≤ 8u`: `b'` from
+//!   `x`, `y` to `3u`, the tangent to `4u`, the sum to `1u`) and of `e` (`≤ 5u`) move
+//!   `w` by at most `1.46·13u ≤ 19u`.
+//!
+//! The square roots, the division, the final sum and the Newton step to unit length add
+//! at most `5u`: `15.7u + 19u + 5u < 40u` = [`FAST_PATH_SAMPLE_BOUND`]. Errors of `Ω`
+//! and of `sin α` enter `Ω'` and `b'` together (both scale with `|a·(b×c)|`) and cancel
+//! to first order on thin triangles; on fat ones they are a few `u`, inside the
+//! allowance of `c'`.
+//!
+//! **The solid angle** (to first order). With `L` the longest chord, `n = (b - a)×(c -
+//! a)` and `y = |a·n| ≥ L²/8` (the fatness test), the differences `b - a` and `c - a`
+//! (each component within `u` of itself) move `y` by at most `u·(|b - a|·|a×c| + |c -
+//! a|·|a×b|) ≤ 2u·L²`, and the products of the cross product, weighted by `|a_i|`, by at
+//! most `√2·u·|b - a|·|c - a| ≤ 1.42u·L²`: `3.42u·L²/y ≤ 27.4u` relative, the term that
+//! grows as the fatness limit falls (`219u` at a limit of `2^-6`). The roundings of the cross product's differences and
+//! of the dot product, the `f32` vertices' lengths (within `3.5u` of 1), the error of `x
+//! = 1 + a·b + b·c + c·a` (which enters `Ω = 2·atan2(y, x)` as `sin(Ω/2)·δx/r` with `r =
+//! √(x² + y²) = 4·∏cos(s_i/2) ≥ 0.69` here) and `atan2f` (`2u`) add a budget of `12.6u`
+//! (a count of the operations at their typical alignment, not their worst one):
+//! `27.4u + 12.6u = 40u` = [`FAST_PATH_SOLID_ANGLE_BOUND`]. Measurements of all three
+//! bounds, on generated triangles around every threshold of the rule, are in
+//! `docs/spherical-accuracy.md`.
 //!
 //! # Fallbacks
 //!
@@ -215,9 +290,30 @@ const NEAR_ANTIPODAL_CHORD: f64 = 0.25;
 
 /// How far outside the triangle (radians) a sample of the `f32` fast path can be:
 /// `18·2^-24 ≈ 1.07·10^-6` (the check's tolerance `8·2^-24`, its own rounding
-/// `3·2^-24` and the error of its edge normals `6.6·2^-24`; derivation in
-/// `docs/spherical-accuracy.md`). See [`SphericalTriangle::uses_f32_fast_path`].
+/// `3·2^-24` and the error of its edge normals `6.6·2^-24`; derivation in the [module
+/// docs](self#the-f32-fast-path)). How far a sample can be from the exact map's is
+/// [`FAST_PATH_SAMPLE_BOUND`]. See [`SphericalTriangle::uses_f32_fast_path`].
 pub const FAST_PATH_BOUND: f64 = 18.0 / 16_777_216.0;
+
+/// How far (radians) a sample of the `f32` fast path can be from the exact map's sample
+/// of the same `u` (Arvo's map on the triangle's `f32` unit
+/// [`vertices`](SphericalTriangle::vertices)): `40·2^-24 ≈ 2.38·10^-6`, a first-order
+/// bound from the selection rule's side and deficit limits (the arc `ac` stays away from
+/// `-b`); derivation in the [module docs](self#the-f32-fast-path). Applies to
+/// [`SphericalTriangle::sample`] wherever
+/// [`uses_f32_fast_path`](SphericalTriangle::uses_f32_fast_path) is true; the `f64`
+/// path's samples are the exact map's to within the rounding of their result to `f32`.
+pub const FAST_PATH_SAMPLE_BOUND: f64 = 40.0 / 16_777_216.0;
+
+/// The relative error of the `f32` fast path's solid angle
+/// ([`SphericalTriangle::solid_angle`], and so of [`SphericalTriangle::pdf`] `= 1/Ω`)
+/// against the exact solid angle of the triangle's `f32` unit
+/// [`vertices`](SphericalTriangle::vertices): `40·2^-24 ≈ 2.38·10^-6`, a first-order
+/// bound from the selection rule's fatness limit (the cancellation in `a·((b - a)×(c -
+/// a))`); derivation in the [module docs](self#the-f32-fast-path). Applies wherever
+/// [`uses_f32_fast_path`](SphericalTriangle::uses_f32_fast_path) is true; the `f64`
+/// path's solid angle is the exact one rounded to `f32`.
+pub const FAST_PATH_SOLID_ANGLE_BOUND: f64 = 40.0 / 16_777_216.0;
 
 /// The largest `f32` below `2π` (the `f32` nearest `2π`, `TAU`, is above it).
 const TWO_PI_BELOW: f32 = core::f32::consts::TAU.next_down();
@@ -320,7 +416,8 @@ impl SphericalTriangle {
     /// The spherical triangle spanned by the directions `a`, `b`, `c` (normalized here,
     /// and rounded to `f32`: [`vertices`](Self::vertices) are the triangle sampled).
     /// A well-conditioned triangle takes the [`f32` fast path](self#the-f32-fast-path)
-    /// (within [`FAST_PATH_BOUND`]); [`new_precise`](Self::new_precise) never does.
+    /// (within [`FAST_PATH_BOUND`], [`FAST_PATH_SAMPLE_BOUND`] and
+    /// [`FAST_PATH_SOLID_ANGLE_BOUND`]); [`new_precise`](Self::new_precise) never does.
     ///
     /// # Errors
     /// [`SphericalTriangleError::NonFinite`] when a coordinate is NaN or infinite,
@@ -346,16 +443,16 @@ impl SphericalTriangle {
     /// the `f64` constructions' [containment
     /// bound](self#accuracy-how-far-outside-a-sample-can-be) (`2^-24 + 2^-46·(1/s +
     /// 2π/δ)` for Arvo's map, about `6·10^-8` rad for an ordinary triangle, where the
-    /// fast path's is [`FAST_PATH_BOUND`], `1.07·10^-6`). Its vertices are normalized
-    /// in `f64`, and its outputs are bit-identical on every target and equal to those
-    /// `new` gave before the fast path (issue 24); the golden vectors' `spherical::*`
-    /// lines are computed through it.
+    /// fast path's is [`FAST_PATH_BOUND`], `1.07·10^-6`, and its samples and solid
+    /// angle are within [`FAST_PATH_SAMPLE_BOUND`] and [`FAST_PATH_SOLID_ANGLE_BOUND`]
+    /// of the exact ones). Its vertices are normalized in `f64`, and its outputs are
+    /// bit-identical on every target and equal to those `new` gave before the fast
+    /// path; the golden vectors' `spherical::*` lines are computed through it.
     ///
     /// Prefer it when results must match the `f64` path or another build bit for bit
     /// (golden files, lock-step simulations, caches keyed by sample), or when the
-    /// tighter bound matters more than speed. [`new`](Self::new) is faster where `f64`
-    /// is slow (on a Cortex-M4F, `new` 3,170 instructions against 44,204 and `sample`
-    /// 339 against 28,244; `docs/spherical-accuracy.md`); for a triangle the fast path
+    /// tighter bounds matter more than speed. [`new`](Self::new) is faster where `f64`
+    /// is slow (costs in `docs/spherical-accuracy.md`); for a triangle the fast path
     /// rejects, the two constructors give the same triangle.
     ///
     /// # Errors
@@ -545,7 +642,10 @@ impl SphericalTriangle {
 
     /// Whether [`sample`](Self::sample) and [`sample_basu_owen`](Self::sample_basu_owen)
     /// run Arvo's map in `f32` (a well-conditioned triangle, see the [module
-    /// docs](self)); their samples are then within [`FAST_PATH_BOUND`] of the triangle.
+    /// docs](self)); their samples are then within [`FAST_PATH_BOUND`] of the triangle
+    /// and within [`FAST_PATH_SAMPLE_BOUND`] of the exact map's, and
+    /// [`solid_angle`](Self::solid_angle) within [`FAST_PATH_SOLID_ANGLE_BOUND`]
+    /// (relative) of the exact one.
     #[must_use]
     pub const fn uses_f32_fast_path(&self) -> bool {
         self.fast.is_some()

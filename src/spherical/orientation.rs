@@ -1,7 +1,7 @@
 //! The exact sign of `a·(b×c)` for `f32` vertices.
 //!
 //! Near a hemisphere (and for slivers) the determinant is far below the rounding error
-//! of any fixed-precision evaluation: the repro triangle of issue 16 has
+//! of any fixed-precision evaluation: the near-hemisphere fuzz finding's triangle has
 //! `a·(b×c) = -1.48·10^-8` exactly but `+6.3·10^-8` in `f32`, and a wrong sign picks
 //! the *other* hemisphere. `f64` fails the same way once `|a·(b×c)|` is below about
 //! `10^-16`, so the sign is computed exactly.
