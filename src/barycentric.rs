@@ -51,7 +51,25 @@ macro_rules! barycentric_type {
             b2: $fixed,
         }
 
+        impl Default for $name {
+            /// [`CENTROID`](Self::CENTROID).
+            fn default() -> Self {
+                Self::CENTROID
+            }
+        }
+
         impl $name {
+            /// The representable point nearest the centroid `(1/3, 1/3, 1/3)`:
+            /// `b1 = b2 = ⌊2^BITS/3⌋` and `b0` one unit more (`2^BITS ≡ 1 mod 3`), each
+            /// within `2^-BITS` of a third. Also the [`Default`], and the value to fill an
+            /// output buffer with before a batch call overwrites it.
+            pub const CENTROID: Self = {
+                let third = ((1 as $wide) << <$raw>::BITS) / 3;
+                #[allow(clippy::cast_possible_truncation)] // ⌊2^BITS/3⌋ < 2^BITS
+                let third = third as $raw;
+                Self::from_bits_unchecked_sum(third + 1, third, third)
+            };
+
             /// Builds from three coordinates; refused with
             /// [`BarycentricError::SumNotOne`] unless they sum to exactly one.
             pub const fn new(b0: $fixed, b1: $fixed, b2: $fixed) -> Result<Self, BarycentricError> {

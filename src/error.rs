@@ -16,9 +16,9 @@
 //!     BasuOwen::sample_slice(&u, out)?; // LengthError
 //!     Ok(())
 //! }
-//! let mut out = [basu_owen::sample(0); 16];
+//! let mut out = [Barycentric::CENTROID; 16];
 //! assert_eq!(points(&mut out), Ok(()));
-//! let mut short = [basu_owen::sample(0); 3];
+//! let mut short = [Barycentric::CENTROID; 3];
 //! assert_eq!(
 //!     points(&mut short),
 //!     Err(Error::Length(LengthError { needed: 16, given: 3 }))

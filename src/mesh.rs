@@ -24,7 +24,7 @@
 //!
 //! // Exactly 10 points, 5 per square half, stratified within each.
 //! let mut counts = [0u64; 3];
-//! let mut out = [s; 10];
+//! let mut out = [mesh::MeshSample::default(); 10];
 //! assert_eq!(mesh.sample_exact(10, 0, &mut counts, &mut out)?, 10);
 //! assert_eq!(counts, [5, 0, 5]);
 //! # Ok::<(), trisample::Error>(())
@@ -194,7 +194,10 @@ impl Vertex for [i32; 3] {
 
 /// One point of a mesh: the triangle (0-based, in index order), its barycentric
 /// coordinates on that triangle's vertices `[A, B, C]` (as indexed) and the world point.
-#[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Its [`Default`] (triangle 0, [`Barycentric64::CENTROID`], the origin) fills an output
+/// buffer before a batch call overwrites it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct MeshSample<V> {
     /// The triangle index.

@@ -5,7 +5,7 @@
 //! takes seconds. Under Miri a strided subset is checked instead.
 
 use std::thread;
-use trisample::basu_owen;
+use trisample::{Barycentric, basu_owen};
 
 /// Run `check` over `0..=u32::MAX` (stepping by `stride`) on every core.
 fn for_all_u32(stride: u64, check: impl Fn(u32) + Sync) {
@@ -88,7 +88,7 @@ fn the_slice_form_equals_the_scalar_map_on_all_u32() {
         for t in 0..threads {
             s.spawn(move || {
                 let mut inputs = Vec::with_capacity(BATCH as usize);
-                let mut out = vec![basu_owen::sample(0); BATCH as usize];
+                let mut out = vec![Barycentric::CENTROID; BATCH as usize];
                 let mut soa = [(); 3].map(|()| vec![0u32; BATCH as usize]);
                 let mut start = t * chunk;
                 let end = ((t + 1) * chunk).min(total);

@@ -8,7 +8,7 @@ use trisample::{Barycentric, Barycentric64, LengthError, basu_owen};
 #[test]
 fn slices_equal_the_scalar_map_element_wise() {
     let samples: Vec<u32> = common::random_u32s(5, 1000).chain([0, u32::MAX]).collect();
-    let mut points = vec![basu_owen::sample(0); samples.len()];
+    let mut points = vec![Barycentric::CENTROID; samples.len()];
     <trisample::BasuOwen as trisample::Mapping>::sample_slice(&samples, &mut points).unwrap();
     for (&u, p) in samples.iter().zip(&points) {
         assert_eq!(*p, basu_owen::sample(u));

@@ -7,7 +7,7 @@
 use trisample::generators::radical_inverse::van_der_corput_base4;
 use trisample::generators::random::Pcg32;
 use trisample::generators::scramble::{cranley_patterson, owen_base4};
-use trisample::mesh::{self, Mesh, MeshError};
+use trisample::mesh::{self, Mesh, MeshError, MeshSample};
 use trisample::{Error, basu_owen};
 
 /// A deliberately uneven closed-ish mesh: a fan of triangles of very different sizes
@@ -177,7 +177,7 @@ fn exactly_n_points_apportioned_by_largest_remainder_and_stratified() {
             let want = n as f64 * areas[i] / total;
             assert!((counts[i] as f64 - want).abs() < 1.0 + 1e-9 * n as f64);
         }
-        let mut out = vec![m.sample(0); n as usize];
+        let mut out = vec![MeshSample::default(); n as usize];
         assert_eq!(
             m.sample_exact(n, 12345, &mut counts, &mut out),
             Ok(n as usize)
@@ -286,7 +286,7 @@ fn every_bad_mesh_gets_its_error() {
             given: 0
         })
     );
-    let mut out = [m.sample(0); 4];
+    let mut out = [trisample::MeshSample::default(); 4];
     assert_eq!(
         m.sample_exact(5, 0, &mut [0], &mut out).unwrap_err(),
         MeshError::Length(trisample::LengthError {

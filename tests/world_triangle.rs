@@ -200,7 +200,7 @@ fn the_slice_adapter_is_the_scalar_map_or_a_length_mismatch() {
     let u: Vec<[u32; 2]> = (0..64u32)
         .map(|i| [i.wrapping_mul(0x9e37_79b9), i << 26])
         .collect();
-    let mut out = vec![basu_owen::sample(0); 64];
+    let mut out = vec![Barycentric::CENTROID; 64];
     <LowDistortion as trisample::Mapping>::sample_slice(&u, &mut out).unwrap();
     for (x, p) in u.iter().zip(&out) {
         assert_eq!(*p, trisample::low_distortion::sample(*x));
@@ -210,11 +210,11 @@ fn the_slice_adapter_is_the_scalar_map_or_a_length_mismatch() {
     for (p, x) in out.iter().zip(&back) {
         assert_eq!(*x, trisample::low_distortion::invert(*p));
     }
-    let mut short = vec![basu_owen::sample(0); 3];
+    let mut short = vec![Barycentric::CENTROID; 3];
     let e = <SquareRoot as trisample::Mapping>::sample_slice(&u, &mut short).unwrap_err();
     assert_eq!((e.needed, e.given), (64, 3));
     assert!(
-        short.iter().all(|p| *p == basu_owen::sample(0)),
+        short.iter().all(|p| *p == Barycentric::CENTROID),
         "left untouched"
     );
 }
@@ -283,4 +283,110 @@ fn fixed_triangles_sample_every_mapping_and_find_barycentrics() {
     );
     let flat = FixedTriangle::new([[0, 0, 0], [5, 5, 5], [10, 10, 10]]);
     assert!(flat.is_degenerate() && flat.pdf() == 0.0);
+}
+
+#[test]
+fn slice_forms_are_the_scalar_forms_element_by_element() {
+    let mut rng = rand_pcg::Pcg64::new(0xcafe_f00d_d15e_a5e5, 0xa02b_dbf7_bb3c_0a7a);
+    let mut word = move || rand::Rng::random::<u32>(&mut rng);
+    let t = Triangle::new([[0.5, -2.0, 1.0], [3.0, 0.25, -1.5], [-1.0, 1.0, 4.0]]).unwrap();
+    let ft = FixedTriangle::new([[0, 0, 7], [1 << 20, -3, 5], [-(1 << 19), 1 << 21, 0]]);
+    let u: Vec<u32> = (0..257).map(|_| word()).collect();
+    let uv: Vec<[u32; 2]> = (0..257).map(|_| [word(), word()]).collect();
+
+    let mut world = vec![[0.0f32; 3]; u.len()];
+    t.sample_slice::<BasuOwen>(&u, &mut world).unwrap();
+    assert!(
+        world
+            .iter()
+            .zip(&u)
+            .all(|(w, &s)| *w == t.sample::<BasuOwen>(s))
+    );
+    t.sample_slice::<LowDistortion>(&uv, &mut world).unwrap();
+    assert!(
+        world
+            .iter()
+            .zip(&uv)
+            .all(|(w, &s)| *w == t.sample::<LowDistortion>(s))
+    );
+    let mut back = vec![0u32; u.len()];
+    t.invert_slice::<BasuOwen>(&world, &mut back).unwrap();
+    assert!(
+        back.iter()
+            .zip(&world)
+            .all(|(b, &p)| *b == t.invert::<BasuOwen>(p))
+    );
+
+    let mut fixed = vec![[0i32; 3]; u.len()];
+    ft.sample_slice::<BasuOwen>(&u, &mut fixed).unwrap();
+    assert!(
+        fixed
+            .iter()
+            .zip(&u)
+            .all(|(w, &s)| *w == ft.sample::<BasuOwen>(s))
+    );
+    ft.sample_slice::<SquareRoot>(&uv, &mut fixed).unwrap();
+    assert!(
+        fixed
+            .iter()
+            .zip(&uv)
+            .all(|(w, &s)| *w == ft.sample::<SquareRoot>(s))
+    );
+    let mut back2 = vec![[0u32; 2]; u.len()];
+    ft.invert_slice::<SquareRoot>(&fixed, &mut back2).unwrap();
+    assert!(
+        back2
+            .iter()
+            .zip(&fixed)
+            .all(|(b, &p)| *b == ft.invert::<SquareRoot>(p))
+    );
+
+    // A mismatch names both lengths and writes nothing.
+    let mut short = [[9.0f32; 3]; 2];
+    assert_eq!(
+        t.sample_slice::<BasuOwen>(&u[..3], &mut short),
+        Err(trisample::LengthError {
+            needed: 3,
+            given: 2
+        })
+    );
+    assert_eq!(short, [[9.0; 3]; 2]);
+    let mut none = [[5i32; 3]; 1];
+    assert_eq!(
+        ft.invert_slice::<BasuOwen64>(&fixed[..4], &mut [0u64; 0]),
+        Err(trisample::LengthError {
+            needed: 4,
+            given: 0
+        })
+    );
+    assert_eq!(
+        ft.sample_slice::<BasuOwen>(&[], &mut none),
+        Err(trisample::LengthError {
+            needed: 0,
+            given: 1
+        })
+    );
+    assert_eq!(none, [[5; 3]; 1]);
+}
+
+#[test]
+fn the_centroid_is_a_third_each_within_one_unit_and_the_default() {
+    // 2^32 = 3 * 1431655765 + 1 and 2^64 = 3 * 6148914691236517205 + 1.
+    assert_eq!(
+        Barycentric::CENTROID.to_bits(),
+        [1_431_655_766, 1_431_655_765, 1_431_655_765]
+    );
+    assert_eq!(
+        trisample::Barycentric64::CENTROID.to_bits(),
+        [
+            6_148_914_691_236_517_206,
+            6_148_914_691_236_517_205,
+            6_148_914_691_236_517_205
+        ]
+    );
+    assert_eq!(Barycentric::default(), Barycentric::CENTROID);
+    assert_eq!(
+        trisample::Barycentric64::default(),
+        trisample::Barycentric64::CENTROID
+    );
 }

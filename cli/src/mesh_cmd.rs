@@ -526,7 +526,7 @@ fn throughput(
     o: &Options,
     prepare: std::time::Duration,
 ) -> Result<(), Failure> {
-    let mut out = vec![m.sample(0); CHUNK];
+    let mut out = vec![MeshSample::default(); CHUNK];
     let mut u = vec![0u64; CHUNK];
     let mut counts = vec![0u64; m.triangle_count()];
     let mut elapsed = std::time::Duration::ZERO;

@@ -15,7 +15,7 @@ use std::io::Write;
 use std::time::Instant;
 use trisample::generators::random::Pcg32;
 use trisample::spherical::SphericalTriangle;
-use trisample::{basu_owen, low_distortion, sample_to_f32, square_root};
+use trisample::{Barycentric, basu_owen, low_distortion, sample_to_f32, square_root};
 
 /// The mappings this command can time (their slice forms).
 /// `arvo` and `spherical-basu-owen` sample the octant `x, y, z ≥ 0` (`SphericalTriangle`
@@ -123,7 +123,7 @@ pub fn run(args: &mut Args<'_>) -> Result<(), Error> {
     let mut status: Result<(), trisample::LengthError> = Ok(());
     let best = match *mapping {
         "basu-owen" => {
-            let mut out = vec![basu_owen::sample(0); chunk];
+            let mut out = vec![Barycentric::CENTROID; chunk];
             time(&mut || {
                 chunks(count, chunk, |n| {
                     status = status.and(<trisample::BasuOwen as trisample::Mapping>::sample_slice(
@@ -147,7 +147,7 @@ pub fn run(args: &mut Args<'_>) -> Result<(), Error> {
         }
         "square-root" | "low-distortion" => {
             let pairs: Vec<[u32; 2]> = samples.chunks_exact(2).map(|p| [p[0], p[1]]).collect();
-            let mut out = vec![basu_owen::sample(0); pairs.len()];
+            let mut out = vec![Barycentric::CENTROID; pairs.len()];
             let slice_fn = if *mapping == "square-root" {
                 <trisample::SquareRoot as trisample::Mapping>::sample_slice
             } else {

@@ -447,7 +447,7 @@ fn library_lines(n: u64, sets: u32, seed: u64, kind: &str) -> String {
     use trisample::generators::radical_inverse::van_der_corput_base4;
     use trisample::generators::random::Pcg32;
     use trisample::generators::scramble::{cranley_patterson, owen_base4};
-    use trisample::mesh::{self, Mesh};
+    use trisample::mesh::{self, Mesh, MeshSample};
     let positions: Vec<[f32; 3]> = positions().iter().map(|p| p.map(|x| x as f32)).collect();
     let indices: Vec<[u32; 3]> = TRIANGLES.iter().map(|t| t.map(|k| k as u32)).collect();
     let mut table = vec![0u64; mesh::table_len(indices.len())];
@@ -458,7 +458,7 @@ fn library_lines(n: u64, sets: u32, seed: u64, kind: &str) -> String {
         let points: Vec<_> = if kind == "--exact" {
             let shift = (u64::from(rng.next_u32()) << 32) | u64::from(rng.next_u32());
             let mut counts = vec![0u64; indices.len()];
-            let mut out = vec![m.sample(0); n as usize];
+            let mut out = vec![MeshSample::default(); n as usize];
             m.sample_exact(n, shift, &mut counts, &mut out).unwrap();
             out
         } else {

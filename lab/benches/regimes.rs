@@ -71,7 +71,7 @@ impl Data {
             u32s,
             f32s,
             pairs,
-            bary: vec![basu_owen::sample(0); n],
+            bary: vec![Barycentric::CENTROID; n],
             f32x3: vec![[0.0; 3]; n],
             soa: [(); 3].map(|()| vec![0; n]),
         }

@@ -37,7 +37,7 @@
 //!
 //! // Batches: a trait method, the scalar map per element (or a faster equal form).
 //! let u = [0u32, 1 << 31, u32::MAX];
-//! let mut points = [trisample::basu_owen::sample(0); 3];
+//! let mut points = [trisample::Barycentric::CENTROID; 3];
 //! BasuOwen::sample_slice(&u, &mut points)?;
 //! assert_eq!(points[1], trisample::basu_owen::sample(1 << 31));
 //! let mut back = [0u32; 3];

@@ -57,6 +57,7 @@ use super::mapping::{Mapping, Point};
 use super::vertices::combine_f32;
 #[allow(unused_imports)] // the docs' links
 use crate::barycentric::{Barycentric, Barycentric64};
+use crate::batch::{LengthError, map_slice};
 use crate::geometry;
 
 /// Why three vertices do not make a [`Triangle`].
@@ -162,6 +163,31 @@ impl<const N: usize> Triangle<N> {
     pub fn invert<M: Mapping>(&self, p: [f32; N]) -> M::Sample {
         M::invert(self.barycentric(p))
     }
+
+    /// [`sample`](Self::sample) over a slice: `out[i] = self.sample::<M>(samples[i])`,
+    /// the batch form for a renderer's sample buffers.
+    ///
+    /// # Errors
+    /// [`LengthError`] when the lengths differ; `out` is then left untouched.
+    pub fn sample_slice<M: Mapping>(
+        &self,
+        samples: &[M::Sample],
+        out: &mut [[f32; N]],
+    ) -> Result<(), LengthError> {
+        map_slice(samples, out, |u| self.sample::<M>(u))
+    }
+
+    /// [`invert`](Self::invert) over a slice: `out[i] = self.invert::<M>(points[i])`.
+    ///
+    /// # Errors
+    /// [`LengthError`] when the lengths differ; `out` is then left untouched.
+    pub fn invert_slice<M: Mapping>(
+        &self,
+        points: &[[f32; N]],
+        out: &mut [M::Sample],
+    ) -> Result<(), LengthError> {
+        map_slice(points, out, |p| self.invert::<M>(p))
+    }
 }
 
 /// A triangle with `i32` fixed-point vertices `[A, B, C]` in `N` dimensions (any
@@ -242,5 +268,29 @@ impl<const N: usize> FixedTriangle<N> {
     #[must_use]
     pub fn invert<M: Mapping>(&self, p: [i32; N]) -> M::Sample {
         M::invert(self.barycentric(p))
+    }
+
+    /// [`sample`](Self::sample) over a slice: `out[i] = self.sample::<M>(samples[i])`.
+    ///
+    /// # Errors
+    /// [`LengthError`] when the lengths differ; `out` is then left untouched.
+    pub fn sample_slice<M: Mapping>(
+        &self,
+        samples: &[M::Sample],
+        out: &mut [[i32; N]],
+    ) -> Result<(), LengthError> {
+        map_slice(samples, out, |u| self.sample::<M>(u))
+    }
+
+    /// [`invert`](Self::invert) over a slice: `out[i] = self.invert::<M>(points[i])`.
+    ///
+    /// # Errors
+    /// [`LengthError`] when the lengths differ; `out` is then left untouched.
+    pub fn invert_slice<M: Mapping>(
+        &self,
+        points: &[[i32; N]],
+        out: &mut [M::Sample],
+    ) -> Result<(), LengthError> {
+        map_slice(points, out, |p| self.invert::<M>(p))
     }
 }

@@ -42,7 +42,7 @@ fn expected_error<V: Copy>(
 }
 
 /// The common checks on a prepared mesh.
-fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug>(
+fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug + Default>(
     m: &Mesh<'_, V>,
     corners: impl Fn(usize) -> [V; 3],
     in_box: impl Fn(&V, &[V; 3]) -> bool,
@@ -93,12 +93,12 @@ fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug>(
         assert_eq!((direct.triangle, direct.barycentric), (i, got.barycentric));
     }
     // Slices: the scalar form per element.
-    let mut out = vec![m.sample(0); samples.len()];
+    let mut out = vec![MeshSample::default(); samples.len()];
     assert_eq!(m.sample_slice(samples, &mut out), Ok(()));
     for (&u, o) in samples.iter().zip(&out) {
         assert_eq!(*o, m.sample(u));
     }
-    let mut short = vec![m.sample(0); samples.len() + 1];
+    let mut short = vec![MeshSample::default(); samples.len() + 1];
     assert_eq!(
         m.sample_slice(samples, &mut short),
         Err(LengthError {
@@ -129,7 +129,7 @@ fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug>(
             Err(MeshError::Length(_))
         ));
     }
-    let mut points = vec![m.sample(0); n as usize];
+    let mut points = vec![MeshSample::default(); n as usize];
     let mut counts2 = vec![0; t];
     assert_eq!(
         m.sample_exact(
@@ -151,7 +151,7 @@ fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug>(
     }
     assert_eq!(seen, counts);
     if n > 0 {
-        let mut small: Vec<MeshSample<V>> = vec![m.sample(0); n as usize - 1];
+        let mut small: Vec<MeshSample<V>> = vec![MeshSample::default(); n as usize - 1];
         assert!(matches!(
             m.sample_exact(n, 0, &mut counts2, &mut small),
             Err(MeshError::Length(_))

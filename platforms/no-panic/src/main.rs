@@ -243,6 +243,9 @@ fn exercise() {
         keep(t.invert::<BasuOwen64>(any([0.0; 3])));
         keep(t.invert::<SquareRoot>(any([0.0; 3])));
         keep(t.invert::<LowDistortion>(any([0.0; 3])));
+        let mut world = [[0.0f32; 3]; 4];
+        keep(t.sample_slice::<BasuOwen>(any(&[0u32; 4][..]), any(&mut world[..])));
+        keep(t.invert_slice::<SquareRoot>(any(&world[..]), any(&mut [[0u32; 2]; 4][..])));
         let samples = if any(false) {
             TwoDimensionalSamples::PbrtStyle
         } else {
@@ -267,6 +270,10 @@ fn exercise() {
     keep(ft.invert::<BasuOwen>(any([0; 3])));
     keep(ft.invert::<BasuOwen64>(any([0; 3])));
     keep(ft.sample::<BasuOwen64>(any(0)));
+    let mut fixed_world = [[0i32; 3]; 4];
+    keep(ft.sample_slice::<LowDistortion>(any(&[[0u32; 2]; 4][..]), any(&mut fixed_world[..])));
+    keep(ft.invert_slice::<BasuOwen>(any(&fixed_world[..]), any(&mut [0u32; 4][..])));
+    keep((Barycentric::default(), Barycentric64::default()));
     keep((
         ft.is_degenerate(),
         ft.barycentric::<Barycentric>(any([0; 3])),

@@ -97,7 +97,7 @@ fn map_sample(
     match family {
         "basu_owen" => chunked(py, u, 1, out, 3, |u, out| {
             // The blocked slice form (equal to the scalar map), through a chunk buffer.
-            let mut points = vec![basu_owen::sample(0); u.len()];
+            let mut points = vec![Barycentric::CENTROID; u.len()];
             if BasuOwen::sample_slice(u, &mut points).is_err() {
                 return Some(0);
             }
