@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The npm package as a user meets it: builds the two wasm modules into package/,
 # `npm pack`s it, installs the tarball into an empty project, runs the golden-vector,
-# argument and contract tests there under node's test runner and type-checks a
-# consumer with tsc.
+# argument, Into, module-memory and contract tests there under node's test runner and
+# type-checks a consumer with tsc.
 #   bash platforms/npm/test.sh        (needs node >= 18, npm, the wasm32 target)
 # Last line: the pass/fail summary.
 set -euo pipefail
@@ -23,13 +23,14 @@ npm init -y >/dev/null
 # The consumer's only dependencies: the tarball, and the type checker for the .d.ts.
 npm install --silent --no-audit --no-fund "$work/$tarball" typescript@5.6.3 >/dev/null
 cp "$here/test/golden.test.mjs" "$here/test/arguments.test.mjs" "$here/test/contract.test.mjs" "$here/test/into.test.mjs" \
+  "$here/test/memory.test.mjs" \
   "$here/test/consumer.mts" "$here/test/example.mjs" .
 node example.mjs | sed 's/^/npm: example.mjs: /' || { echo "npm: FAIL docs/javascript.md's example"; exit 1; }
 status=0
 # The contract suite's cases are read in place (tests/contract/README.md); CONTRACT may
 # name another file.
 GOLDEN="$root/tests/golden/vectors.txt" CONTRACT="${CONTRACT:-$root/tests/contract/cases.txt}" \
-  node --test golden.test.mjs arguments.test.mjs contract.test.mjs into.test.mjs >node-test.log 2>&1 || status=1
+  node --test golden.test.mjs arguments.test.mjs contract.test.mjs into.test.mjs memory.test.mjs >node-test.log 2>&1 || status=1
 grep -E '^# (tests|pass|fail|skipped) ' node-test.log | sed 's/^/npm: node --test: /'
 grep -E '^ *# contract: ' node-test.log | sed 's/^ *# /npm: /' || true
 [ $status = 0 ] || tail -40 node-test.log

@@ -4,7 +4,9 @@
 // naming it; nothing wraps). Inputs are copied into the module's staging area and
 // outputs copied out, in chunks: the plain and `…Slice` forms return fresh typed
 // arrays, the `…Into` forms fill the caller's. Views of the module's arena
-// (`ts.memory.u32`, `.f32`) given to an `…Into` form are used in place, no copies.
+// (`ts.memory.u32`, `.f32`) given to an `…Into` form are used in place, no copies; a
+// typed array over any other part of the module's memory (the staging area, the stack,
+// the data) is refused, and so is a detached one (`viewArg`, the one place that decides).
 
 // The error codes are the C library's (platforms/c/include/trisample.h,
 // `TRISAMPLE_ERROR_*`) for the same cause.
@@ -83,51 +85,103 @@ function u64Arg(fn, name, x) {
   if (typeof x === 'bigint' ? x >= 0n && x < 1n << 64n : Number.isSafeInteger(x) && x >= 0) return BigInt(x);
   throw invalid(fn, `${name} must be an integer in 0..2^64 (a bigint or a safe integer)`, x);
 }
-const isArrayLike = (a) =>
-  Array.isArray(a) ||
-  (ArrayBuffer.isView(a) && !(a instanceof DataView)) ||
-  (typeof a === 'object' && a !== null && Number.isSafeInteger(a.length) && a.length >= 0);
-/** Checks an array argument's length: exactly `exact` numbers, or a multiple of `width`. */
-function lengthOf(fn, name, a, { width = 1, exact } = {}) {
-  if (exact !== undefined && a.length !== exact) {
-    throw new TrisampleError(E.LENGTH, `${fn}: ${name} must hold exactly ${exact} numbers, got ${a.length}`);
-  }
-  if (a.length % width !== 0) {
-    throw new TrisampleError(E.LENGTH, `${fn}: ${name} must hold a multiple of ${width} numbers, got ${a.length}`);
+// The typed arrays' own accessors, taken once: what the checks see of a typed array is
+// its internal state, which no subclass, own property or Proxy can misreport.
+// (One function each, not closures of one maker: each call site then sees one getter.)
+const TypedArray = Object.getPrototypeOf(Uint8Array.prototype);
+const [TAG, LENGTH, BUFFER, BYTE_OFFSET, BYTE_LENGTH] = [Symbol.toStringTag, 'length', 'buffer', 'byteOffset', 'byteLength']
+  .map((key) => Object.getOwnPropertyDescriptor(TypedArray, key).get);
+/** A typed array's element type ('Uint32Array', ...), or undefined for anything else. */
+const tagOf = (a) => Reflect.apply(TAG, a, []);
+const sizeOf = (a) => Reflect.apply(LENGTH, a, []);
+const bufferOf = (a) => Reflect.apply(BUFFER, a, []);
+const byteOffsetOf = (a) => Reflect.apply(BYTE_OFFSET, a, []);
+const byteLengthOf = (a) => Reflect.apply(BYTE_LENGTH, a, []);
+/** `target.set(source, at)`, the typed arrays' own method. */
+const setInto = (target, source, at) => Reflect.apply(TypedArray.set, target, [source, at]);
+/** Elements `from .. to` of a Uint32Array or Float32Array `a`, a view of the same bytes. */
+const part = (a, from, to) => {
+  const View = tagOf(a) === 'Float32Array' ? Float32Array : Uint32Array;
+  return new View(bufferOf(a), byteOffsetOf(a) + 4 * from, to - from);
+};
+/** Whether an ArrayBuffer is detached (its views then have length 0 and no bytes). */
+function isDetached(b) {
+  try {
+    new Uint8Array(b, 0, 0); // eslint-disable-line no-new
+    return false;
+  } catch {
+    return true;
   }
 }
+const isArrayLike = (a) =>
+  Array.isArray(a) ||
+  tagOf(a) !== undefined ||
+  (!ArrayBuffer.isView(a) && typeof a === 'object' && a !== null && Number.isSafeInteger(a.length) && a.length >= 0);
+/**
+ * Checks an array argument's length (a typed array's own, `tag` its `tagOf`, whatever
+ * its `length` property says): exactly `exact` numbers, or a multiple of `width`.
+ * Returns it.
+ */
+function lengthOf(fn, name, a, tag, { width = 1, exact } = {}) {
+  const n = tag === undefined ? a.length : sizeOf(a);
+  if (exact !== undefined && n !== exact) {
+    throw new TrisampleError(E.LENGTH, `${fn}: ${name} must hold exactly ${exact} numbers, got ${n}`);
+  }
+  if (n % width !== 0) {
+    throw new TrisampleError(E.LENGTH, `${fn}: ${name} must hold a multiple of ${width} numbers, got ${n}`);
+  }
+  return n;
+}
+// The array checks below take arguments that passed the instance's `viewArg`, and the
+// `tag` it returned. The package reads and writes the typed arrays they return only
+// through the typed arrays' own accessors and methods (`sizeOf`, `setInto`, `part`,
+// ...), never the object's.
 /** u32 words: a Uint32Array as it is (valid by type), anything else element by element. */
-function u32Array(fn, name, a, shape) {
+function u32Words(fn, name, a, tag, shape) {
   if (!isArrayLike(a)) throw invalid(fn, `${name} must be an array of integers in 0..2^32 (a Uint32Array or an array)`, a);
-  lengthOf(fn, name, a, shape);
-  if (a instanceof Uint32Array) return a;
-  const out = new Uint32Array(a.length);
-  for (let k = 0; k < a.length; k++) out[k] = u32Arg(fn, `${name}[${k}]`, a[k]);
+  const n = lengthOf(fn, name, a, tag, shape);
+  if (tag === 'Uint32Array') return a;
+  const out = new Uint32Array(n);
+  for (let k = 0; k < n; k++) out[k] = u32Arg(fn, `${name}[${k}]`, a[k]);
   return out;
 }
 /** f32 values: a Float32Array as it is, anything else element by element (numbers only). */
-function f32Array(fn, name, a, shape) {
+function f32Values(fn, name, a, tag, shape) {
   if (!isArrayLike(a)) throw invalid(fn, `${name} must be an array of numbers (a Float32Array or an array)`, a);
-  lengthOf(fn, name, a, shape);
-  if (a instanceof Float32Array) return a;
-  const out = new Float32Array(a.length);
-  for (let k = 0; k < a.length; k++) out[k] = numberArg(fn, `${name}[${k}]`, a[k]);
+  const n = lengthOf(fn, name, a, tag, shape);
+  if (tag === 'Float32Array') return a;
+  const out = new Float32Array(n);
+  for (let k = 0; k < n; k++) out[k] = numberArg(fn, `${name}[${k}]`, a[k]);
   return out;
 }
-/** Three vertices: [[x, y, z] × 3] or 9 numbers, as 9 f32. */
-function verticesArg(fn, v) {
+/** An array-like's length: a typed array's own (`tag` its `tagOf`), else its `length`. */
+const lengthOfArray = (a, tag) => (tag === undefined ? a.length : sizeOf(a));
+/**
+ * Three vertices: [[x, y, z] × 3] or 9 numbers, as 9 fresh f32 (`views`: the instance's
+ * `viewArg`, applied to `v` and to each vertex). Elements are read by index (an
+ * array-like need not be iterable), each vertex's as soon as it is checked.
+ */
+function verticesOf(fn, v, views) {
   const what = 'v must be 3 vertices of 3 numbers or 9 numbers';
+  const tag = views(fn, 'v', v);
   if (!isArrayLike(v)) throw invalid(fn, what, v);
-  let flat = v;
-  if (v.length === 3 && [...v].every(isArrayLike)) {
-    if (![...v].every((p) => p.length === 3)) {
-      throw new TrisampleError(E.LENGTH, `${fn}: ${what}, got vertices of ${[...v].map((p) => p.length).join(', ')}`);
-    }
-    flat = [...v].flatMap((p) => [...p]);
-  } else if (v.length !== 9) {
-    throw new TrisampleError(E.LENGTH, `${fn}: ${what}, got ${v.length} items`);
+  const n = lengthOfArray(v, tag);
+  // (A typed array's elements are numbers: it is 9 of them.)
+  const items = tag === undefined && n === 3 ? [v[0], v[1], v[2]] : undefined;
+  if (items !== undefined && items.every(isArrayLike)) {
+    const flat = [], sizes = [];
+    items.forEach((p, k) => {
+      const t = views(fn, `v[${k}]`, p);
+      const m = lengthOfArray(p, t);
+      sizes.push(m);
+      if (m === 3) flat.push(p[0], p[1], p[2]);
+    });
+    if (flat.length !== 9) throw new TrisampleError(E.LENGTH, `${fn}: ${what}, got vertices of ${sizes.join(', ')}`);
+    return new Float32Array(f32Values(fn, 'v', flat, undefined, { exact: 9 }));
   }
-  return f32Array(fn, 'v', flat, { exact: 9 });
+  if (n !== 9) throw new TrisampleError(E.LENGTH, `${fn}: ${what}, got ${n} items`);
+  // A copy: nothing a later argument's getter does (growing the memory) can reach it.
+  return new Float32Array(f32Values(fn, 'v', v, tag, { exact: 9 }));
 }
 /** An options object (or undefined) with only the keys in `allowed`. */
 function optionsArg(fn, o, allowed) {
@@ -159,17 +213,18 @@ async function bytesOf(file, source) {
 }
 
 /** `out`: a `Out` (Uint32Array or Float32Array) of exactly `length` numbers. */
-function outArg(fn, out, Out, length) {
-  if (!(out instanceof Out)) throw invalid(fn, `out must be a ${Out.name}`, out);
-  if (out.length !== length) {
-    throw new TrisampleError(E.LENGTH, `${fn}: out must hold exactly ${length} numbers, got ${out.length}`);
+function outOf(fn, out, tag, Out, length) {
+  // (Not `Out.name`: reading a function's name is slow in V8, and this runs every call.)
+  if (tag !== (Out === Float32Array ? 'Float32Array' : 'Uint32Array')) throw invalid(fn, `out must be a ${Out.name}`, out);
+  if (sizeOf(out) !== length) {
+    throw new TrisampleError(E.LENGTH, `${fn}: out must hold exactly ${length} numbers, got ${sizeOf(out)}`);
   }
   return out;
 }
 /** `out` of a generator: a Uint32Array of any length that is a multiple of `width`. */
-function generatorOut(fn, out, width) {
-  if (!(out instanceof Uint32Array)) throw invalid(fn, 'out must be a Uint32Array', out);
-  lengthOf(fn, 'out', out, { width });
+function generatorOutOf(fn, out, tag, width) {
+  if (tag !== 'Uint32Array') throw invalid(fn, 'out must be a Uint32Array', out);
+  lengthOf(fn, 'out', out, tag, { width });
   return out;
 }
 
@@ -196,7 +251,7 @@ export async function instantiate(file, source) {
   };
   const u32 = () => (refresh(), U);
   const f32 = () => (refresh(), F);
-  const viewOf = (a) => (a instanceof Float32Array ? f32() : u32());
+  const viewOf = (a) => (tagOf(a) === 'Float32Array' ? f32() : u32());
   // Staging subarrays, kept while their place, length and memory stay the same, so
   // that repeated calls of one size make no new view objects.
   const cache = [];
@@ -207,12 +262,49 @@ export async function instantiate(file, source) {
     cache.push([view, at, len, v]);
     return v;
   };
-  /** The word offset (from the buffer's start) of a view inside the arena, or -1. */
+  /**
+   * The one rule for every typed array an argument holds (inputs, `out`, vertices),
+   * applied before anything is staged: a view of the module's memory must lie wholly
+   * in the arena (`ts.memory`; it is then used in place), and a detached view (one taken
+   * before the memory grew) is refused: either is a TrisampleError INVALID_ARGUMENT
+   * naming the argument. Views of the caller's own buffers (any element type, any
+   * offset) are copied. What it reads is the typed array's own state (`bufferOf`, ...),
+   * which no subclass, own property or Proxy can misreport. Returns `tagOf(a)`.
+   */
+  let foreign, foreignTag;
+  const viewArg = (fn, name, a) => {
+    // The last view found to be of another buffer stays so (a view's buffer and type
+    // never change, and the module's memory is never a buffer made before): a scalar
+    // call with the same `out` each time skips the slow reads (`buffer`, the type).
+    if (a === foreign && sizeOf(a) !== 0) return foreignTag;
+    const tag = tagOf(a);
+    if (tag === undefined) return tag;
+    refresh();
+    const b = bufferOf(a);
+    if (b !== buf && byteLengthOf(a) !== 0) {
+      foreign = a;
+      foreignTag = tag;
+    }
+    if (b === buf) {
+      const at = byteOffsetOf(a), end = at + byteLengthOf(a);
+      if (at < arenaByte || end > arenaEnd) {
+        throw invalid(fn, `${name} must not be a view of the module's memory outside ts.memory (its bytes ${at}..${end}, the arena's ${arenaByte}..${arenaEnd})`, a);
+      }
+    } else if (byteLengthOf(a) === 0 && isDetached(b)) {
+      throw invalid(fn, `${name} must not be a detached view (one taken before ts.memory.wasm grew: take it again from ts.memory)`, a);
+    }
+    return tag;
+  };
+  // The argument checks of index.js's top, each through `viewArg` first.
+  const u32Array = (fn, name, a, shape) => u32Words(fn, name, a, viewArg(fn, name, a), shape);
+  const f32Array = (fn, name, a, shape) => f32Values(fn, name, a, viewArg(fn, name, a), shape);
+  const outArg = (fn, out, Out, length) => outOf(fn, out, viewArg(fn, 'out', out), Out, length);
+  const generatorOut = (fn, out, width) => generatorOutOf(fn, out, viewArg(fn, 'out', out), width);
+  const verticesArg = (fn, v) => verticesOf(fn, v, viewArg);
+  /** The word offset (from the buffer's start) of a checked view inside the arena, or -1. */
   const arenaAt = (a) => {
     refresh();
-    return a.buffer === buf && a.byteOffset >= arenaByte && a.byteOffset + a.byteLength <= arenaEnd
-      ? a.byteOffset / 4 - base
-      : -1;
+    return bufferOf(a) === buf ? byteOffsetOf(a) / 4 - base : -1;
   };
   const check = (code) => {
     if (code < 0) throw new TrisampleError(code);
@@ -223,7 +315,7 @@ export async function instantiate(file, source) {
   // (`ts.memory`) are passed in place; anything else is staged in chunks that fit the
   // staging area after `reserved` words.
   function run(fnName, fn, input, inWidth, out, outWidth, reserved = 0) {
-    const n = input.length / inWidth;
+    const n = sizeOf(input) / inWidth;
     const inAt = arenaAt(input), outAt = arenaAt(out);
     if (inAt >= 0 && outAt >= 0) {
       if (n > 0 && inAt < outAt + n * outWidth && outAt < inAt + n * inWidth) {
@@ -234,17 +326,22 @@ export async function instantiate(file, source) {
     }
     const perItem = (inAt < 0 ? inWidth : 0) + (outAt < 0 ? outWidth : 0);
     const chunk = Math.max(1, Math.floor((words - reserved) / perItem));
+    // An input and out that share the caller's bytes, in more than one chunk: a chunk's
+    // output would overwrite later input, so the input is copied first.
+    if (n > chunk && inAt < 0 && outAt < 0 && bufferOf(input) === bufferOf(out)) {
+      const i = byteOffsetOf(input), o = byteOffsetOf(out);
+      if (i < o + byteLengthOf(out) && o < i + byteLengthOf(input)) input = part(input, 0, sizeOf(input)).slice();
+    }
     for (let k = 0; k < n; k += chunk) {
       const m = Math.min(chunk, n - k);
       let inOff = inAt + k * inWidth;
       if (inAt < 0) {
         inOff = reserved;
-        const part = m === n ? input : input.subarray(k * inWidth, (k + m) * inWidth);
-        viewOf(input).set(part, base + inOff);
+        viewOf(input).set(m === n ? input : part(input, k * inWidth, (k + m) * inWidth), base + inOff);
       }
       const outOff = outAt >= 0 ? outAt + k * outWidth : reserved + (inAt < 0 ? m * inWidth : 0);
       check(fn(inOff, m, outOff));
-      if (outAt < 0) out.set(staged(viewOf(out), outOff, m * outWidth), k * outWidth);
+      if (outAt < 0) setInto(out, staged(viewOf(out), outOff, m * outWidth), k * outWidth);
     }
     return out;
   }
@@ -290,12 +387,12 @@ export async function instantiate(file, source) {
     },
     basuOwenSampleSlice: (u) => {
       const input = u32Array('basuOwenSampleSlice', 'u', u);
-      return run('basuOwenSampleSlice', x.basu_owen_sample, input, 1, new Uint32Array(3 * input.length), 3);
+      return run('basuOwenSampleSlice', x.basu_owen_sample, input, 1, new Uint32Array(3 * sizeOf(input)), 3);
     },
     basuOwenSampleInto(u, out) {
       const fn = 'basuOwenSampleInto';
       const input = u32Array(fn, 'u', u);
-      return run(fn, x.basu_owen_sample, input, 1, outArg(fn, out, Uint32Array, 3 * input.length), 3);
+      return run(fn, x.basu_owen_sample, input, 1, outArg(fn, out, Uint32Array, 3 * sizeOf(input)), 3);
     },
     basuOwenInvert(b) {
       put(u32Array('basuOwenInvert', 'b', b, { exact: 3 }));
@@ -304,25 +401,25 @@ export async function instantiate(file, source) {
     },
     basuOwenInvertSlice: (b) => {
       const input = u32Array('basuOwenInvertSlice', 'b', b, { width: 3 });
-      return run('basuOwenInvertSlice', x.basu_owen_invert, input, 3, new Uint32Array(input.length / 3), 1);
+      return run('basuOwenInvertSlice', x.basu_owen_invert, input, 3, new Uint32Array(sizeOf(input) / 3), 1);
     },
     basuOwenInvertInto(b, out) {
       const fn = 'basuOwenInvertInto';
       const input = u32Array(fn, 'b', b, { width: 3 });
-      return run(fn, x.basu_owen_invert, input, 3, outArg(fn, out, Uint32Array, input.length / 3), 1);
+      return run(fn, x.basu_owen_invert, input, 3, outArg(fn, out, Uint32Array, sizeOf(input) / 3), 1);
     },
   };
   if (!x.basu_owen_sample_64) return ts; // the core module
 
-  // The vertices at word 0 of the staging area; batches start after them (word 9).
-  const vertices = (fn, v) => {
-    f32().set(verticesArg(fn, v), base);
+  // The checked vertices at word 0 of the staging area; batches start after them (word 9).
+  const vertices = (flat) => {
+    f32().set(flat, base);
   };
-  // Points `start .. start + out.length / width` of a sequence, `width` words each, by
+  // Points `start .. start + sizeOf(out) / width` of a sequence, `width` words each, by
   // `fill(start, m, outOff)` into `out`: in place in the arena, else in chunks of the
   // staging area. The whole range is checked first.
   const sequence = (fill, out, width, start) => {
-    const n = out.length / width;
+    const n = sizeOf(out) / width;
     if (start + n > 2 ** 32) throw new TrisampleError(E.INDEX_OVERFLOW);
     const at = arenaAt(out);
     if (at >= 0) {
@@ -333,7 +430,7 @@ export async function instantiate(file, source) {
     for (let k = 0; k < n; k += chunk) {
       const m = Math.min(chunk, n - k);
       check(fill(start + k, m, 0));
-      out.set(staged(u32(), 0, m * width), k * width);
+      setInto(out, staged(u32(), 0, m * width), k * width);
     }
     return out;
   };
@@ -355,21 +452,23 @@ export async function instantiate(file, source) {
     if (start + n > 2 ** 32) throw new TrisampleError(E.INDEX_OVERFLOW);
     return sequence((i, m, o) => x.van_der_corput(b, kind, parameter, i, m, o), new Uint32Array(n), 1, start);
   };
+  // Options are read before `out` is checked: nothing a getter does can then change it.
   const vanDerCorputInto = (fn, b) => (out, options) => {
-    generatorOut(fn, out, 1);
     const [start, kind, parameter] = sequenceOptions(fn, options);
-    return sequence((i, m, o) => x.van_der_corput(b, kind, parameter, i, m, o), out, 1, start);
+    return sequence((i, m, o) => x.van_der_corput(b, kind, parameter, i, m, o), generatorOut(fn, out, 1), 1, start);
   };
-  const sobol = (fn, out, options) => {
+  const sobol = (fn, options, out) => {
     const [start, kind, parameter] = sequenceOptions(fn, options);
-    return sequence((i, m, o) => x.sobol02(kind, parameter, i, m, o), out, 2, start);
+    return sequence((i, m, o) => x.sobol02(kind, parameter, i, m, o), out(), 2, start);
   };
-  // pmj02 or pmj02bn: `n` points into the module's pmj02 region; returns its word index.
-  const pmj = (fn, n, options) => {
+  // pmj02 or pmj02bn: the options read, then `count()` (which checks `out` for pmj02Into),
+  // then that many points into the module's pmj02 region; returns its word index.
+  const pmj = (fn, options, count) => {
     const { seed = 0, blueNoise = false } = optionsArg(fn, options, ['seed', 'blueNoise']);
     // The crate's one seed type is u32 (0.2); a bigint below 2^32 is accepted too.
     const s = u32Arg(fn, 'seed', typeof seed === 'bigint' && seed >= 0n && seed < 1n << 32n ? Number(seed) : seed);
     if (typeof blueNoise !== 'boolean') throw invalid(fn, 'blueNoise must be a boolean', blueNoise);
+    const n = count();
     // The crate decides which counts it supports (a count past u32 is past its limit).
     check(x.pmj02(blueNoise ? 1 : 0, s, Math.min(n, 0xffffffff)));
     return x.pmj02_points() / 4;
@@ -379,7 +478,7 @@ export async function instantiate(file, source) {
     return [u64Arg(fn, 'seed', seed), u64Arg(fn, 'stream', stream)];
   };
   const pcg = (out, [s, t]) => {
-    const n = out.length, at = arenaAt(out);
+    const n = sizeOf(out), at = arenaAt(out);
     // One generator in the module, restarted here: the chunks are one stream.
     x.pcg32_seed(...hiLo(s), ...hiLo(t));
     if (at >= 0) {
@@ -389,13 +488,13 @@ export async function instantiate(file, source) {
     for (let k = 0; k < n; k += words) {
       const m = Math.min(words, n - k);
       check(x.pcg32_next(m, 0));
-      out.set(staged(u32(), 0, m), k);
+      setInto(out, staged(u32(), 0, m), k);
     }
     return out;
   };
   // A float (area, solid angle) the module leaves at word 9.
   const scalar = (fn, fnName, v) => {
-    vertices(fnName, v);
+    vertices(verticesArg(fnName, v));
     check(fn(0, 9));
     return f32()[base + 9];
   };
@@ -422,36 +521,39 @@ export async function instantiate(file, source) {
   const slices = (name, exp, inWidth, outWidth, Out, arrayOf) => ({
     [`${name}Slice`]: (u) => {
       const input = arrayOf(`${name}Slice`, 'u', u, { width: inWidth });
-      return run(`${name}Slice`, exp, input, inWidth, new Out((input.length / inWidth) * outWidth), outWidth);
+      return run(`${name}Slice`, exp, input, inWidth, new Out((sizeOf(input) / inWidth) * outWidth), outWidth);
     },
     [`${name}Into`]: (u, out) => {
       const fn = `${name}Into`;
       const input = arrayOf(fn, 'u', u, { width: inWidth });
-      return run(fn, exp, input, inWidth, outArg(fn, out, Out, (input.length / inWidth) * outWidth), outWidth);
+      return run(fn, exp, input, inWidth, outArg(fn, out, Out, (sizeOf(input) / inWidth) * outWidth), outWidth);
     },
   });
-  // World-space and spherical batches: vertices staged, then the samples or points.
-  const world = (fn, v, input, inWidth, out, outWidth, exp) => {
-    vertices(fn, v);
+  // World-space and spherical batches: the checked vertices staged, then the samples or
+  // points. The callers check `v` first and `out` last.
+  const world = (fn, flat, input, inWidth, out, outWidth, exp) => {
+    vertices(flat);
     return run(fn, exp, input, inWidth, out, outWidth, 9);
   };
   const triangleSampleOf = (into) => function (v, samples, a, b) {
     const fn = into ? 'triangleSampleInto' : 'triangleSample';
     const [out, m] = into ? [a, b] : [undefined, a];
     const [id, width] = nameArg(fn, 'mapping', m, MAPPING, 'basu-owen');
+    const flat = verticesArg(fn, v);
     const input = u32Array(fn, 'samples', samples, { width });
-    const length = (input.length / width) * 3;
+    const length = (sizeOf(input) / width) * 3;
     const o = into ? outArg(fn, out, Float32Array, length) : new Float32Array(length);
-    return world(fn, v, input, width, o, 3, (i, n, q) => x.triangle_sample(0, id, i, n, q));
+    return world(fn, flat, input, width, o, 3, (i, n, q) => x.triangle_sample(0, id, i, n, q));
   };
   const triangleInvertOf = (into) => function (v, points, a, b) {
     const fn = into ? 'triangleInvertInto' : 'triangleInvert';
     const [out, m] = into ? [a, b] : [undefined, a];
     const [id, width] = nameArg(fn, 'mapping', m, MAPPING, 'basu-owen');
+    const flat = verticesArg(fn, v);
     const input = f32Array(fn, 'points', points, { width: 3 });
-    const length = (input.length / 3) * width;
+    const length = (sizeOf(input) / 3) * width;
     const o = into ? outArg(fn, out, Uint32Array, length) : new Uint32Array(length);
-    return world(fn, v, input, 3, o, width, (i, n, q) => x.triangle_invert(0, id, i, n, q));
+    return world(fn, flat, input, 3, o, width, (i, n, q) => x.triangle_invert(0, id, i, n, q));
   };
   // Spherical: [name, input name, input array check, in width, out width, Out, mode,
   // export].
@@ -475,10 +577,11 @@ export async function instantiate(file, source) {
       spherical[fn] = (v, a, ...rest) => {
         const [out, options] = into ? rest : [undefined, rest[0]];
         const m = mode | (precise(fn, options) ? 2 : 0);
+        const flat = verticesArg(fn, v);
         const input = arrayOf(fn, arg, a, { width: inWidth });
-        const length = (input.length / inWidth) * outWidth;
+        const length = (sizeOf(input) / inWidth) * outWidth;
         const o = into ? outArg(fn, out, Out, length) : new Out(length);
-        return world(fn, v, input, inWidth, o, outWidth, (i, n, q) => x[exp](0, m, i, n, q));
+        return world(fn, flat, input, inWidth, o, outWidth, (i, n, q) => x[exp](0, m, i, n, q));
       };
     }
   }
@@ -532,20 +635,19 @@ export async function instantiate(file, source) {
       countArg('sobol02', 'n', n);
       const [start] = sequenceOptions('sobol02', options);
       if (start + n > 2 ** 32) throw new TrisampleError(E.INDEX_OVERFLOW);
-      return sobol('sobol02', new Uint32Array(2 * n), options);
+      return sobol('sobol02', options, () => new Uint32Array(2 * n));
     },
-    sobol02Into: (out, options) => sobol('sobol02Into', generatorOut('sobol02Into', out, 2), options),
+    sobol02Into: (out, options) => sobol('sobol02Into', options, () => generatorOut('sobol02Into', out, 2)),
     pmj02(n, options) {
       countArg('pmj02', 'n', n);
-      const at = pmj('pmj02', n, options);
+      const at = pmj('pmj02', options, () => n);
       return u32().slice(at, at + 2 * n);
     },
     pmj02Into(out, options) {
       const fn = 'pmj02Into';
-      generatorOut(fn, out, 2);
-      const n = out.length / 2;
-      const at = pmj(fn, n, options);
-      out.set(staged(u32(), at - base, 2 * n));
+      let o;
+      const at = pmj(fn, options, () => sizeOf((o = generatorOut(fn, out, 2))) / 2);
+      setInto(o, staged(u32(), at - base, sizeOf(o)), 0);
       return out;
     },
     pcg32(n, options) {
@@ -553,7 +655,10 @@ export async function instantiate(file, source) {
       const seeds = pcgSeeds('pcg32', options);
       return pcg(new Uint32Array(n), seeds);
     },
-    pcg32Into: (out, options) => pcg(generatorOut('pcg32Into', out, 1), pcgSeeds('pcg32Into', options)),
+    pcg32Into(out, options) {
+      const seeds = pcgSeeds('pcg32Into', options);
+      return pcg(generatorOut('pcg32Into', out, 1), seeds);
+    },
     blueNoiseOffset: (px, py, dim) =>
       x.blue_noise(u32Arg('blueNoiseOffset', 'x', px), u32Arg('blueNoiseOffset', 'y', py), u32Arg('blueNoiseOffset', 'dim', dim)) >>> 0,
   });

@@ -8,6 +8,15 @@
 // strings), so no case is skipped for its argument types. An expected `error KIND` is a
 // TrisampleError whose code is the C code of KIND (invalid_argument: -12, the package's
 // documented rule for refused arguments).
+//
+// Views of the module's memory (docs/javascript.md, the section of that name): every
+// case whose op takes an array (basu_owen_invert's words, the 9 floats of triangle_area,
+// spherical_solid_angle and triangle_roundtrip) or fills one (basu_owen_sample's `out`)
+// runs again with that array as a typed array over the module's own memory, at each of
+// PLACES: inside the arena it must give the case's outcome; anywhere else (the staging
+// area, the pmj02 region and data below it, the stack, across the arena's end, after it,
+// pages grown by the caller, or detached by the growth) `error invalid_argument` naming
+// the argument. Then every case must still give its outcome on the same instance.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -89,8 +98,7 @@ const ABSENT = {
   light_pdf: 'npm has no light sampling',
 };
 
-function check(c) {
-  const run = () => OPS[c.op](c.args);
+function check(c, run = () => OPS[c.op](c.args)) {
   const e = c.expect;
   if (e.kind === 'error') {
     assert.throws(run, (err) => {
@@ -131,12 +139,81 @@ for (const c of cases) {
   }
 }
 
+// The array each op takes (or fills) as a typed array: its type, its name in the
+// package's messages, its tokens from the case, and the call with it.
+const isU32 = (x) => Number.isInteger(x) && x >= 0 && x < 2 ** 32;
+const VIEWED = {
+  basu_owen_sample: {
+    View: Uint32Array, arg: 'out', tokens: (a) => (a.length === 1 ? [0, 0, 0] : null),
+    call: (a, view) => {
+      const r = ts.basuOwenSample(a[0], view);
+      assert.equal(r, view, 'returns the view');
+      return words(view);
+    },
+  },
+  basu_owen_invert: { View: Uint32Array, arg: 'b', tokens: (a) => (a.every(isU32) ? a : null), call: (a, view) => [ts.basuOwenInvert(view)] },
+  triangle_area: { View: Float32Array, arg: 'v', tokens: (a) => (a.every((x) => typeof x === 'number') ? a : null), call: (a, view) => ts.triangleArea(view) },
+  spherical_solid_angle: { View: Float32Array, arg: 'v', tokens: (a) => (a.every((x) => typeof x === 'number') ? a : null), call: (a, view) => ts.sphericalSolidAngle(view) },
+  triangle_roundtrip: {
+    View: Float32Array, arg: 'v', tokens: (a) => (a.length === 10 && a.every((x) => typeof x === 'number') ? a.slice(0, 9) : null),
+    call: (a, view) => words(ts.triangleInvert(view, ts.triangleSample(view, [a[9]]))),
+  },
+};
+const PLACES = ['arena', 'staging', 'below-staging', 'data', 'stack', 'across-arena-end', 'after-arena', 'grown', 'detached'];
+const viewRuns = { arena: 0, refused: 0, unheld: 0 };
+
+test('contract: views of the module\'s memory (every array case at every place), then every case again', async (t) => {
+  const viewed = cases.filter((c) => c.op in VIEWED && VIEWED[c.op].tokens(c.args) !== null);
+  viewRuns.unheld = cases.filter((c) => c.op in VIEWED).length - viewed.length;
+  const arenaByte = ts.memory.u32.byteOffset, staging = arenaByte - 4 * ts.bufferWords;
+  const arenaEnd = arenaByte + 4 * ts.memory.words;
+  // Views to be detached: taken before the memory grows by a page (the 'grown' place).
+  const stale = viewed.map((c) => new VIEWED[c.op].View(ts.memory.wasm.buffer, arenaByte + 64, VIEWED[c.op].tokens(c.args).length));
+  const oldEnd = ts.memory.wasm.buffer.byteLength;
+  ts.memory.wasm.grow(1);
+  for (const [k, c] of viewed.entries()) {
+    const { View, arg, tokens, call } = VIEWED[c.op];
+    const values = tokens(c.args), bytes = values.length * View.BYTES_PER_ELEMENT;
+    for (const place of PLACES) {
+      const at = {
+        arena: arenaByte + 4 * 4099, staging: staging + 16, 'below-staging': staging - bytes - 4, data: 1 << 20,
+        stack: 4096, 'across-arena-end': bytes >= 8 ? arenaEnd - 4 : undefined, 'after-arena': arenaEnd + 4, grown: oldEnd,
+      }[place];
+      if (place !== 'detached' && at === undefined) continue;
+      const view = place === 'detached' ? stale[k] : new View(ts.memory.wasm.buffer, at, values.length);
+      if (place === 'arena') view.set(values); // the only place this test writes
+      await t.test(`${c.id} (line ${c.line}): ${arg} ${place}`, () => {
+        if (place === 'arena') {
+          viewRuns.arena++;
+          check(c, () => call(c.args, view));
+          return;
+        }
+        viewRuns.refused++;
+        assert.throws(() => call(c.args, view), (err) => {
+          assert.ok(err instanceof TrisampleError, `${c.id}: a TrisampleError, got ${err}`);
+          assert.equal(err.code, CODES.invalid_argument, `${c.id}: code of "${err.message}"`);
+          // (A case refused for another argument may name that one first.)
+          if (c.expect.name !== 'invalid_argument') {
+            assert.match(err.message, new RegExp(`^\\w+: ${arg} must not be a (view of the module's memory|detached view)`));
+          }
+          return true;
+        });
+      });
+    }
+  }
+  assert.ok(viewRuns.arena >= 30 && viewRuns.refused >= 200, `memory-view runs: ${JSON.stringify(viewRuns)}`);
+  // The instance is intact: every case npm has gives its outcome again.
+  for (const c of cases) if (c.op in OPS) check(c);
+});
+
 test('contract: every op npm has ran (not vacuous), and the count of what did not apply', (t) => {
   const total = [...applied.values()].reduce((a, b) => a + b, 0);
   const na = [...notApplicable.values()].reduce((a, b) => a + b, 0);
   t.diagnostic(`contract: ${cases.length} cases, ${total} applied, ${na} not applicable ` +
     `(${[...notApplicable].map(([op, n]) => `${op} ${n}`).join(', ') || 'none'})`);
   t.diagnostic(`contract: applied by op: ${[...applied].map(([op, n]) => `${op} ${n}`).join(', ')}`);
+  t.diagnostic(`contract: views of the module's memory: ${viewRuns.arena} runs in the arena (the case's outcome), ` +
+    `${viewRuns.refused} elsewhere (refused), ${viewRuns.unheld} cases whose tokens no typed array holds`);
   for (const [op, n] of applied) assert.ok(n > 0, `no case of ${op} in ${file}`);
   for (const op of notApplicable.keys()) {
     assert.ok(op in ABSENT, `cases.txt has op ${op}, which this runner does not know: add it to OPS or ABSENT`);

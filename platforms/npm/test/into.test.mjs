@@ -130,8 +130,8 @@ for (const [label, loader] of [['full', load], ['core', loadCore]]) {
     ts.basuOwenSampleInto(io2, out3);
     assert.deepEqual(out3, ts.basuOwenSampleSlice(u));
     assert.deepEqual([...ts.basuOwenSample(u[0])], [...out3.subarray(0, 3)]);
-    // A detached view is an array of length 0 like any other: a length error.
-    throwsCode(() => ts.basuOwenSampleInto(io, out3), C.LENGTH);
+    // A detached view (taken before the growth) is refused, naming the argument.
+    throwsCode(() => ts.basuOwenSampleInto(io, out3), C.INVALID_ARGUMENT, /^basuOwenSampleInto: u must not be a detached view/);
   });
 }
 
