@@ -4,7 +4,7 @@
 //! (`examples/report/`) and the pmj timing (`examples/pmj_timing.rs`), so that their
 //! dependencies (criterion, openqmc-rs, sobol_burley, png, indicatif, serde_json) are
 //! not dev-dependencies of the library and a user's first `cargo run` or `cargo test`
-//! does not build them. `build.rs` compiles the seed's C++ for `benches/regimes.rs` (g++). See `docs/speed.md` and `docs/report.md`.
+//! does not build them. `build.rs` compiles the C++ of Pharr's note for `benches/regimes.rs` (g++). See `docs/BENCHMARKS.md` and `docs/report.md`.
 //!
 //! ```text
 //! cargo bench -p trisample-lab --bench time
