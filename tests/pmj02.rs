@@ -168,7 +168,8 @@ fn blue_noise_variant_spreads_points_apart() {
         // At 4,096 the uncapped best-of-100 search was 0.98x pmj02 here (0.94x over
         // 48 seeds); capping the distance a candidate is scored by (`cap_d2` in
         // `src/generators/pmj.rs`) restored the 1.1x bar. Measured ratios for seeds
-        // 0-7 are printed above; over more seeds see docs/BENCHMARKS.md, goal 3.
+        // 0-7 are printed above; over more seeds see docs/BENCHMARKS.md, "pmj02bn: blue
+        // noise, 100 candidates and a capped score".
         let bar = 1.1;
         assert!(
             bn.1 > bar * sobol.1,

@@ -300,9 +300,10 @@ const fn prune_d2(m: u32) -> u64 {
 /// every earlier point is as good as any other, and among those the one nearest the
 /// box's centre wins ([`Quantized::farthest`]). The radius was chosen from 10/256 to
 /// 58/256 (squared) over 256 seeds; 16/256 to 30/256 measure alike within their
-/// standard errors (`docs/BENCHMARKS.md`, goal 3). The exact path of the first
-/// doublings ([`Pmj02Iter::best_exact`]) is not capped: centring those first few points
-/// raised the 4,096-point distance further but cost about as much at 1,024.
+/// standard errors (`docs/BENCHMARKS.md`, "pmj02bn: blue noise, 100 candidates and a
+/// capped score"). The exact path of the first doublings ([`Pmj02Iter::best_exact`]) is
+/// not capped: centring those first few points raised the 4,096-point distance further
+/// but cost about as much at 1,024.
 const fn cap_d2(m: u32) -> u64 {
     1 << (60 - m)
 }
