@@ -65,8 +65,7 @@ macro_rules! barycentric_type {
             /// output buffer with before a batch call overwrites it.
             pub const CENTROID: Self = {
                 let third = ((1 as $wide) << <$raw>::BITS) / 3;
-                #[allow(clippy::cast_possible_truncation)] // ⌊2^BITS/3⌋ < 2^BITS
-                let third = third as $raw;
+                let third = third as $raw; // ⌊2^BITS/3⌋ < 2^BITS: exact
                 Self::from_bits_unchecked_sum(third + 1, third, third)
             };
 
@@ -150,13 +149,11 @@ macro_rules! barycentric_type {
             }
 
             /// `2^BITS` as `f64` (exact: a power of two).
-            #[allow(clippy::cast_precision_loss)]
             const ONE_F64: f64 = (1u128 << <$raw>::BITS) as f64;
 
             /// `[b0, b1, b2]` as `f64`, each correctly rounded (exact for the 32-bit
             /// type).
             #[must_use]
-            #[allow(clippy::cast_precision_loss)] // the rounding is the documented result
             pub fn to_f64(&self) -> [f64; 3] {
                 self.to_bits().map(|r| r as f64 / Self::ONE_F64)
             }
@@ -164,7 +161,6 @@ macro_rules! barycentric_type {
             /// `[b0, b1, b2]` as `f32`, each correctly rounded from the exact value.
             /// Their `f32` sum is within a few units in the last place of one.
             #[must_use]
-            #[allow(clippy::cast_precision_loss, clippy::cast_possible_truncation)]
             pub fn to_f32(&self) -> [f32; 3] {
                 // r·2^-BITS in f64 is exact for 32 bits; for 64 bits the f64 rounding
                 // then the f32 one can differ from a single rounding only on exact ties
@@ -178,7 +174,6 @@ macro_rules! barycentric_type {
             /// `b2 = 0` by lowering `b1`; the vertex `C` (`b0 = b1 = 0`, not
             /// representable) becomes the point one unit from it along `CA`.
             #[must_use]
-            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
             pub fn from_f64(b0: f64, b1: f64) -> Self {
                 // Float-to-int `as` saturates and sends NaN to 0: ⌊x·2^BITS⌋ clamped.
                 let b0 = (b0 * Self::ONE_F64) as $raw;

@@ -115,7 +115,6 @@ fn fixed_edges<const N: usize>(v: &[[i32; N]; 3]) -> [[i128; N]; 2] {
 /// The area of an `i32` triangle in squared raw units (module docs for the bound): each
 /// minor exact in `i128` (`|e| < 2^32`, products `< 2^64`, differences `< 2^65`), then
 /// rounded once to `f64`, squared and summed.
-#[allow(clippy::cast_precision_loss)] // the one documented rounding of each minor
 pub(crate) fn area_i32<const N: usize>(v: &[[i32; N]; 3]) -> f64 {
     let [e0, e1] = fixed_edges(v);
     let mut sum = 0.0;
@@ -165,7 +164,6 @@ pub(crate) fn barycentric_f32<const N: usize>(v: &[[f32; N]; 3], p: [f32; N]) ->
 
 /// The barycentrics of the projection of `p` onto the plane of the `i32` triangle `v`
 /// (edges exact in `i128`, then rounded once to `f64`); `(0, 0)` when degenerate.
-#[allow(clippy::cast_precision_loss)] // one rounding per difference, documented
 pub(crate) fn barycentric_i32<const N: usize>(v: &[[i32; N]; 3], p: [i32; N]) -> (f64, f64) {
     let to_f64 = |e: [i128; N]| e.map(|x| x as f64);
     let [e0, e1] = fixed_edges(v).map(to_f64);

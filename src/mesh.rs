@@ -230,7 +230,6 @@ impl<'a, V: Vertex> Mesh<'a, V> {
     /// with a bad corner [`MeshError::IndexOutOfRange`] or
     /// [`MeshError::NonFiniteVertex`], and [`MeshError::ZeroArea`] when the total area
     /// is zero.
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // in [0, 2^63]
     pub fn new(
         positions: &'a [V],
         indices: &'a [[u32; 3]],
@@ -340,7 +339,6 @@ impl<'a, V: Vertex> Mesh<'a, V> {
     /// The triangle that owns sample `u` and the offset of `u` inside its share,
     /// rescaled to a full `u64` (module docs). `O(log T)`.
     #[must_use]
-    #[allow(clippy::cast_possible_truncation)] // the quotient is below 2^64
     pub fn locate(&self, u: u64) -> (usize, u64) {
         let p = u >> 1;
         let i = self.table.partition_point(|&end| end <= p);
@@ -353,7 +351,7 @@ impl<'a, V: Vertex> Mesh<'a, V> {
         let offset = u128::from(u.saturating_sub(start << 1));
         let share = u128::from(end.saturating_sub(start)) << 1;
         let s = (offset << 64).checked_div(share).unwrap_or(0);
-        (i, s.min(u128::from(u64::MAX)) as u64)
+        (i, s.min(u128::from(u64::MAX)) as u64) // capped: exact
     }
 
     /// The point of triangle `i` at the per-triangle sample `s`
@@ -460,7 +458,6 @@ impl<'a, V: Vertex> Mesh<'a, V> {
     /// # Errors
     /// [`MeshError::Length`] when `counts` is shorter than the triangle count
     /// or `out` shorter than `n`.
-    #[allow(clippy::cast_possible_truncation)] // quotients below 2^64, n ≤ out.len()
     pub fn sample_exact(
         &self,
         n: u64,
@@ -479,13 +476,14 @@ impl<'a, V: Vertex> Mesh<'a, V> {
         let mut slots = out.iter_mut();
         for (i, &c) in counts.iter().take(self.triangle_count()).enumerate() {
             for k in 0..c {
+                // k < c, so the quotient is below 2^64 and `as u64` exact.
                 let s = ((u128::from(k) << 64) | u128::from(shift)) / u128::from(c);
                 if let Some(slot) = slots.next() {
                     *slot = self.sample_triangle(i, s as u64);
                 }
             }
         }
-        Ok(n as usize)
+        Ok(n as usize) // n ≤ out.len()
     }
 }
 

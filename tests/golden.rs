@@ -674,7 +674,6 @@ fn check_mesh_table(table: &[u64], areas: &[f64]) {
     }
 }
 
-#[allow(clippy::needless_range_loop)] // k is a coordinate of three arrays
 /// A mesh sample line: the triangle whose share contains `u`, the 64-bit map of the
 /// offset rescaled (checked against `check_centroid`'s seed loop through the
 /// `basu_owen::sample_64` family) and the point against the `f64` combination.

@@ -1,8 +1,6 @@
 //! `trisample::mesh` against independent references: plain `f64` areas, an exact
 //! largest-remainder apportionment by sorting, point-in-triangle tests in `f64`, and
 //! every bad mesh's error.
-// Index loops over vertices and triangles mirror the formulas they check.
-#![allow(clippy::needless_range_loop)]
 
 use trisample::generators::radical_inverse::van_der_corput_base4;
 use trisample::generators::random::Pcg32;

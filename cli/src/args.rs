@@ -102,9 +102,8 @@ pub fn parse_sample(token: &str) -> Result<u32, String> {
 }
 
 /// A `u32` of the grammar; the error says it is not `what`.
-#[allow(clippy::cast_possible_truncation)] // at most u32::MAX
 pub fn parse_u32(token: &str, what: &str) -> Result<u32, String> {
-    parse_uint(token, u64::from(u32::MAX), what).map(|v| v as u32)
+    parse_uint(token, u64::from(u32::MAX), what).map(|v| v as u32) // at most u32::MAX
 }
 
 /// An `f32`: finite and within the `f32` range. The error tells a token that is no

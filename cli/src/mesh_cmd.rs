@@ -82,14 +82,12 @@ fn parse(args: &mut Args<'_>) -> Result<Options, Error> {
                 count = Some(args.number(&flag, 1 << 32)?);
                 None
             }
-            #[allow(clippy::cast_possible_truncation)] // at most u32::MAX
             "--sets" => {
-                sets = args.number(&flag, u32_max)? as u32;
+                sets = args.number(&flag, u32_max)? as u32; // at most u32::MAX
                 None
             }
-            #[allow(clippy::cast_possible_truncation)] // at most u32::MAX
             "--seed" => {
-                seed = args.number(&flag, u32_max)? as u32;
+                seed = args.number(&flag, u32_max)? as u32; // at most u32::MAX
                 None
             }
             "--owen4" => Some(Kind::Owen),
@@ -444,8 +442,8 @@ impl Samples {
         }
     }
 
-    /// The sample of point `i`; called for `i = 0, 1, 2, ...` in order.
-    #[allow(clippy::cast_possible_truncation)] // i < 2^32 (the count is at most 2^32)
+    /// The sample of point `i` (`i < 2^32`: the count is at most 2^32); called for
+    /// `i = 0, 1, 2, ...` in order.
     fn next(&mut self, i: u64) -> u64 {
         let high = match self.kind {
             Kind::Random => self.rng.next_u32(),
@@ -466,7 +464,7 @@ fn exact_points<'m>(
 ) -> impl Iterator<Item = MeshSample<[f32; 3]>> + 'm {
     counts.iter().enumerate().flat_map(move |(i, &c)| {
         (0..c).map(move |k| {
-            #[allow(clippy::cast_possible_truncation)] // the quotient is below 2^64
+            // k < c: the quotient is below 2^64.
             let s = (((u128::from(k) << 64) | u128::from(shift)) / u128::from(c)) as u64;
             m.sample_triangle(i, s)
         })

@@ -179,7 +179,6 @@ fn parse(args: &mut Args<'_>) -> Result<Options, Error> {
 }
 
 /// A value parsed with the `u32` range.
-#[allow(clippy::cast_possible_truncation)]
 fn narrow(v: u64) -> u32 {
     v as u32
 }

@@ -70,7 +70,6 @@ pub fn point<const N: usize>(b: Barycentric, triangle: &[[i32; N]; 3]) -> [i32; 
 /// towards `+∞`, exact in `i128` (`|each product| < 2^95`, the weights sum to `2^64`).
 #[inline]
 #[must_use]
-#[allow(clippy::cast_possible_truncation)] // in the bounding box: fits i32
 pub(crate) fn point_64<const N: usize>(b: Barycentric64, triangle: &[[i32; N]; 3]) -> [i32; N] {
     let [w0, w1, w2] = b.to_bits().map(i128::from);
     let [a, bv, c] = triangle;

@@ -92,7 +92,6 @@ impl<const N: usize> Triangle<N> {
     /// # Errors
     /// [`TriangleError::NonFinite`] when a coordinate is NaN or infinite. Degenerate
     /// triangles are accepted (module docs).
-    #[allow(clippy::cast_possible_truncation)] // rounding the area to f32 is the point
     pub fn new(vertices: [[f32; N]; 3]) -> Result<Self, TriangleError> {
         if !vertices.iter().flatten().all(|x| x.is_finite()) {
             return Err(TriangleError::NonFinite);
@@ -222,7 +221,6 @@ impl<const N: usize> FixedTriangle<N> {
     /// `1/area` with respect to area in squared raw units, as `f32` like
     /// [`Triangle::pdf`] (capped at `f32::MAX`); `0` for a degenerate triangle.
     #[must_use]
-    #[allow(clippy::cast_possible_truncation)] // the density's one rounding to f32
     pub fn pdf(&self) -> f32 {
         let a = self.area();
         if a > 0.0 {

@@ -150,7 +150,6 @@ pub fn check_f32_any(v: [[f32; 3]; 3]) {
 
 /// `FixedTriangle::area` (and a one-triangle `Mesh`'s) within `6·2^-53` of the exact
 /// area; exactly 0 for collinear vertices.
-#[allow(clippy::cast_precision_loss)]
 pub fn check_i32(v: [[i32; 3]; 3]) {
     let s = twice_area_squared(v.map(|p| p.map(BigInt::from)));
     let got = FixedTriangle::new(v).area();

@@ -61,7 +61,6 @@ pub fn invert_f32(b: [f32; 3]) -> f32 {
 /// total rules (clamped, NaN as 0, projected onto `b2 = 0` when `b0 + b1 > 1`).
 #[inline]
 #[must_use]
-#[allow(clippy::cast_precision_loss)] // u >> 11 has 53 bits: exact in f64
 pub fn invert_64_f64(b: [f64; 3]) -> f64 {
     let u = invert_64(crate::Barycentric64::from_f64(b[0], b[1]));
     (u >> 11) as f64 * (1.0 / 9_007_199_254_740_992.0)
