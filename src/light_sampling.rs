@@ -6,7 +6,6 @@
 //! |---|---|
 //! | [`sample_bilinear`] / [`invert_bilinear`] / [`bilinear_pdf`] | the bilinear warp of the unit square by four corner weights (pbrt-v4 `SampleBilinear`, `InvertBilinearSample`, `BilinearPDF`) |
 //! | [`TriangleLightSampler`] | one shading point and one triangle light: gates, warp weights, samples and the density in solid angle |
-//! | [`sample_pbrt_v4`], [`sample_pbrt_v4_basu_owen`], [`pdf_pbrt_v4`] | the same as one call each |
 //!
 //! # What pbrt-v4 does (`Triangle::Sample(ctx, u)`, `Triangle::PDF(ctx, wi)`)
 //!
@@ -579,42 +578,4 @@ fn arvo_corners(v: [[f32; 3]; 3]) -> [[f32; 3]; 3] {
         1 => [v2, v0, v1],
         _ => v,
     }
-}
-
-/// [`TriangleLightSampler::sample`] as one call: pbrt-v4's `Triangle::Sample(ctx, u)`
-/// for the light `light`, the receiver `receiver` with normal `normal`, and the 2-D
-/// sample `u` (every input as in the [module docs](self)).
-#[must_use]
-pub fn sample_pbrt_v4(
-    light: [[f32; 3]; 3],
-    receiver: [f32; 3],
-    normal: [f32; 3],
-    u: [f32; 2],
-) -> Option<LightSample> {
-    TriangleLightSampler::new(light, receiver, normal).sample(u)
-}
-
-/// [`TriangleLightSampler::sample_basu_owen`] as one call: the Basu–Owen form of
-/// [`sample_pbrt_v4`] for one `u32` sample.
-#[must_use]
-pub fn sample_pbrt_v4_basu_owen(
-    light: [[f32; 3]; 3],
-    receiver: [f32; 3],
-    normal: [f32; 3],
-    u: u32,
-) -> Option<LightSample> {
-    TriangleLightSampler::new(light, receiver, normal).sample_basu_owen(u)
-}
-
-/// [`TriangleLightSampler::pdf`] as one call: pbrt-v4's `Triangle::PDF(ctx, wi)`, the
-/// density in solid angle of [`sample_pbrt_v4`] (and of [`sample_pbrt_v4_basu_owen`])
-/// for the direction `direction`, 0 when it misses the light.
-#[must_use]
-pub fn pdf_pbrt_v4(
-    light: [[f32; 3]; 3],
-    receiver: [f32; 3],
-    normal: [f32; 3],
-    direction: [f32; 3],
-) -> f32 {
-    TriangleLightSampler::new(light, receiver, normal).pdf(direction)
 }

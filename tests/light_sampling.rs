@@ -7,8 +7,7 @@
 use trisample::generators::random::Pcg32;
 use trisample::light_sampling::{
     LightSample, MAX_SPHERICAL_SAMPLE_AREA, MIN_COSINE_WEIGHT, MIN_SPHERICAL_SAMPLE_AREA, Strategy,
-    TriangleLightSampler, bilinear_pdf, invert_bilinear, pdf_pbrt_v4, sample_bilinear,
-    sample_pbrt_v4, sample_pbrt_v4_basu_owen,
+    TriangleLightSampler, bilinear_pdf, invert_bilinear, sample_bilinear,
 };
 use trisample::spherical::SphericalTriangle;
 
@@ -388,7 +387,6 @@ fn samples_lie_on_the_light_and_their_density_is_pdf() {
             let pdf = sampler.pdf(s.direction);
             let rel = (f64::from(pdf) - f64::from(s.pdf)).abs() / f64::from(s.pdf);
             assert!(rel < 2e-3, "{}: pdf {pdf} vs sample's {}", c.name, s.pdf);
-            assert_eq!(pdf_pbrt_v4(c.light, c.receiver, c.normal, s.direction), pdf);
         }
     }
 }
@@ -568,9 +566,9 @@ fn every_input_has_its_documented_result() {
     )));
     // On the light's plane: outside, inside, at a vertex.
     for x in [[5.0, 1.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, -1.0]] {
-        assert!(none(&TriangleLightSampler::new(light, x, up)), "{x:?}");
-        assert!(sample_pbrt_v4(light, x, up, [0.3, 0.3]).is_none());
-        assert!(sample_pbrt_v4_basu_owen(light, x, up, 7).is_none());
+        let s = TriangleLightSampler::new(light, x, up);
+        assert!(none(&s), "{x:?}");
+        assert!(s.sample([0.3, 0.3]).is_none() && s.sample_basu_owen(7).is_none());
     }
     // Zero normal: no warp, density 1/Ω (the spherical branch).
     let s = TriangleLightSampler::new(light, [0.0; 3], [0.0; 3]);

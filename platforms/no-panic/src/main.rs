@@ -41,7 +41,7 @@ use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Strati
 use trisample::generators::{Generator, Sequence};
 use trisample::light_choice::{self, LightGeometry, TwoDimensionalSamples};
 use trisample::light_sampling::{
-    self, TriangleLightSampler, bilinear_pdf, invert_bilinear, sample_bilinear,
+    TriangleLightSampler, bilinear_pdf, invert_bilinear, sample_bilinear,
 };
 use trisample::mesh::{self, Mesh, MeshError};
 use trisample::spherical::{SphericalTriangle, solid_angle};
@@ -459,24 +459,6 @@ fn exercise() {
     keep(light.sample(any([0.0; 2])));
     keep(light.sample_basu_owen(any(0)));
     keep(light.pdf(any([0.0; 3])));
-    keep(light_sampling::sample_pbrt_v4(
-        any(v),
-        any([0.0; 3]),
-        any([0.0; 3]),
-        any([0.0; 2]),
-    ));
-    keep(light_sampling::sample_pbrt_v4_basu_owen(
-        any(v),
-        any([0.0; 3]),
-        any([0.0; 3]),
-        any(0),
-    ));
-    keep(light_sampling::pdf_pbrt_v4(
-        any(v),
-        any([0.0; 3]),
-        any([0.0; 3]),
-        any([0.0; 3]),
-    ));
 
     // Error messages.
     if let Err(e) = <trisample::BasuOwen as trisample::Mapping>::sample_slice(
