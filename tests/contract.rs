@@ -7,7 +7,7 @@ use trisample::generators::pmj::{self, PmjError, Variant};
 use trisample::generators::radical_inverse::VanDerCorput4;
 use trisample::generators::sobol::Sobol02;
 use trisample::generators::{GeneratorError, Sequence};
-use trisample::light_choice::{Choice, TwoDimensionalSamples, choose};
+use trisample::light_choice::{Choice, LightGeometry, TwoDimensionalSamples};
 use trisample::light_sampling::{Strategy, TriangleLightSampler, bilinear_pdf};
 use trisample::spherical::{SphericalTriangle, SphericalTriangleError};
 use trisample::triangle::mapping::BasuOwen;
@@ -153,7 +153,8 @@ fn run(op: &str, args: &[&str]) -> Result<Outcome, NotApplicable> {
             };
             let point = [v[9], v[10], v[11]];
             let normal = [v[12], v[13], v[14]];
-            Outcome::Choice(match choose(&light, point, normal, samples) {
+            let choice = LightGeometry::new(&light, point, normal).choose(samples);
+            Outcome::Choice(match choice {
                 Choice::BasuOwen => "basu-owen",
                 Choice::SquareRoot => "square-root",
                 _ => "undocumented",

@@ -3,10 +3,15 @@
 //! orientations, and the documented answers for NaN, degenerate lights and zero normals.
 
 use trisample::Triangle;
-use trisample::light_choice::{Choice, LightGeometry, TwoDimensionalSamples, choose};
+use trisample::light_choice::{Choice, LightGeometry, TwoDimensionalSamples};
 
 const FRESH: TwoDimensionalSamples = TwoDimensionalSamples::FreshNets;
 const PBRT: TwoDimensionalSamples = TwoDimensionalSamples::PbrtStyle;
+
+/// The rule at one shading point.
+fn choose(light: &Triangle, point: [f32; 3], normal: [f32; 3], s: TwoDimensionalSamples) -> Choice {
+    LightGeometry::new(light, point, normal).choose(s)
+}
 
 /// An equilateral light of circumradius `r`, centroid `(d, h, 0)`, horizontal.
 fn light(r: f32, h: f32, d: f32, theta0: f32) -> Triangle {
@@ -119,7 +124,7 @@ fn bad_inputs_have_the_documented_answers() {
 #[test]
 fn bad_input_falls_back_to_square_root_for_fresh_nets() {
     use trisample::Triangle;
-    use trisample::light_choice::{Choice, LightGeometry, TwoDimensionalSamples, choose};
+    use trisample::light_choice::{Choice, LightGeometry, TwoDimensionalSamples};
     let fresh = TwoDimensionalSamples::FreshNets;
     let light = Triangle::new([[1.0, 2.0, 0.0], [-0.5, 2.0, 0.9], [-0.5, 2.0, -0.9]]).unwrap();
     let under = [0.0, 1.5, 0.0];

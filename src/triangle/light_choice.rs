@@ -37,16 +37,18 @@
 //!
 //! ```
 //! use trisample::Triangle;
-//! use trisample::light_choice::{Choice, TwoDimensionalSamples, choose};
+//! use trisample::light_choice::{Choice, LightGeometry, TwoDimensionalSamples};
 //!
 //! let light = Triangle::new([[1.0, 2.0, 0.0], [-0.5, 2.0, 0.9], [-0.5, 2.0, -0.9]])?;
 //! let up = [0.0, 1.0, 0.0];
 //! // Right under a light wider than its height: Basu–Owen.
-//! assert_eq!(choose(&light, [0.0, 1.5, 0.0], up, TwoDimensionalSamples::FreshNets), Choice::BasuOwen);
+//! let under = LightGeometry::new(&light, [0.0, 1.5, 0.0], up);
+//! assert_eq!(under.choose(TwoDimensionalSamples::FreshNets), Choice::BasuOwen);
 //! // Far from it: the traditional map on the fresh 2-D net.
-//! assert_eq!(choose(&light, [4.0, 0.0, 0.0], up, TwoDimensionalSamples::FreshNets), Choice::SquareRoot);
+//! let far = LightGeometry::new(&light, [4.0, 0.0, 0.0], up);
+//! assert_eq!(far.choose(TwoDimensionalSamples::FreshNets), Choice::SquareRoot);
 //! // Against pbrt-style shifted tables, Basu–Owen everywhere.
-//! assert_eq!(choose(&light, [4.0, 0.0, 0.0], up, TwoDimensionalSamples::PbrtStyle), Choice::BasuOwen);
+//! assert_eq!(far.choose(TwoDimensionalSamples::PbrtStyle), Choice::BasuOwen);
 //! # Ok::<(), trisample::Error>(())
 //! ```
 
@@ -79,7 +81,8 @@ pub enum TwoDimensionalSamples {
     FreshNets,
 }
 
-/// The shading point's geometry relative to the light, as the rule sees it.
+/// The shading point's geometry relative to the light, as the rule sees it:
+/// `LightGeometry::new(&light, point, normal).choose(samples)` applies the rule.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct LightGeometry {
@@ -148,17 +151,6 @@ impl LightGeometry {
             TwoDimensionalSamples::FreshNets => Choice::SquareRoot,
         }
     }
-}
-
-/// `LightGeometry::new(light, point, normal).choose(samples)`.
-#[must_use]
-pub fn choose(
-    light: &Triangle<3>,
-    point: [f32; 3],
-    normal: [f32; 3],
-    samples: TwoDimensionalSamples,
-) -> Choice {
-    LightGeometry::new(light, point, normal).choose(samples)
 }
 
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {

@@ -45,7 +45,7 @@ use trisample::generators::Generator as _;
 use trisample::generators::pmj::{self, Variant};
 use trisample::generators::pmj02bn_sampler::{Pmj02BnSampler, permutation_element};
 use trisample::generators::random::hash32_pair;
-use trisample::light_choice::{Choice, TwoDimensionalSamples, choose};
+use trisample::light_choice::{Choice, LightGeometry, TwoDimensionalSamples};
 use trisample::{basu_owen, square_root};
 
 pub struct Config {
@@ -437,8 +437,9 @@ pub fn run(cfg: &Config, out: &Path) -> std::io::Result<Results> {
                         &hit,
                         basu_owen::sample(one[k]).to_f64(),
                     );
-                    let choice = *choices[li]
-                        .get_or_insert_with(|| choose(tri, hit.x.f32(), hit.n.f32(), samples));
+                    let choice = *choices[li].get_or_insert_with(|| {
+                        LightGeometry::new(tri, hit.x.f32(), hit.n.f32()).choose(samples)
+                    });
                     let chose_bo = u64::from(choice == Choice::BasuOwen);
                     for slot in [0, region_slot(refs[li][i].1)] {
                         if let Some(c) = o.chose_bo[li].get_mut(slot) {

@@ -39,7 +39,7 @@ use trisample::generators::scramble::{
 use trisample::generators::sobol::{Sobol02, sobol_dimension1, sobol02};
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
 use trisample::generators::{Generator, Sequence};
-use trisample::light_choice::{self, LightGeometry, TwoDimensionalSamples};
+use trisample::light_choice::{LightGeometry, TwoDimensionalSamples};
 use trisample::light_sampling::{
     TriangleLightSampler, bilinear_pdf, invert_bilinear, sample_bilinear,
 };
@@ -251,12 +251,6 @@ fn exercise() {
         } else {
             TwoDimensionalSamples::FreshNets
         };
-        keep(light_choice::choose(
-            &t,
-            any([0.0; 3]),
-            any([0.0; 3]),
-            samples,
-        ));
         keep(LightGeometry::new(&t, any([0.0; 3]), any([0.0; 3])).choose(samples));
     }
     if let Ok(t) = Triangle::new(any([[0.0f32; 2]; 3])) {
