@@ -2,7 +2,7 @@
 //! of the README's robustness table (the property tests and fuzzers check the same
 //! rules on random inputs; these pin the named cases).
 
-use trisample::spherical::{SphericalTriangle, solid_angle};
+use trisample::spherical::SphericalTriangle;
 
 #[test]
 fn spherical_solid_angle_of_great_circle_vertices_is_zero_and_below_two_pi() {
@@ -15,7 +15,9 @@ fn spherical_solid_angle_of_great_circle_vertices_is_zero_and_below_two_pi() {
     assert_eq!(t.pdf([0.0, 0.6, 0.8]), 0.0);
     assert!(t.uses_planar_fallback());
     // Nearly that, but not degenerate: just below a hemisphere, and still below 2π in f32.
-    let almost = solid_angle([1e-7, 0.0, 1.0], [0.0, 1.0, 0.0], [0.0, -0.6, -0.8]).unwrap();
+    let almost = SphericalTriangle::new([[1e-7, 0.0, 1.0], [0.0, 1.0, 0.0], [0.0, -0.6, -0.8]])
+        .unwrap()
+        .solid_angle();
     assert!(almost < core::f32::consts::TAU, "{almost}");
     assert!(almost > core::f32::consts::TAU - 0.01);
 }
@@ -275,7 +277,7 @@ fn spherical_triangle_refuses_non_finite_and_zero_vertices_only() {
     for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
         let e = SphericalTriangle::new([x, [0.0, bad, 0.0], z]).err();
         assert_eq!(e, Some(SphericalTriangleError::NonFinite));
-        assert_eq!(solid_angle(x, y, [bad; 3]), None);
+        assert!(SphericalTriangle::new([x, y, [bad; 3]]).is_err());
     }
     assert_eq!(
         SphericalTriangle::new([x, y, [0.0, -0.0, 0.0]]).err(),

@@ -7,7 +7,7 @@ mod mapping_common;
 use mapping_common::{Z_P001, chi_square_equal, chi_square_quantile, max_mean};
 use proptest::prelude::*;
 use trisample::generators::random::Pcg32;
-use trisample::spherical::{SphericalTriangle, SphericalTriangleError, solid_angle};
+use trisample::spherical::{SphericalTriangle, SphericalTriangleError};
 
 type D3 = [f64; 3];
 
@@ -361,10 +361,11 @@ fn density_integrates_to_one() {
 
 #[test]
 fn solid_angle_matches_f64_and_known_values() {
-    let octant = solid_angle([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]).unwrap();
+    let solid_angle = |v| SphericalTriangle::new(v).unwrap().solid_angle();
+    let octant = solid_angle([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
     assert!((f64::from(octant) - std::f64::consts::FRAC_PI_2).abs() < 1e-6);
     // Scaling the vertices changes nothing.
-    let s = solid_angle([3e30, 0.0, 0.0], [0.0, 1e-30, 0.0], [0.0, 0.0, 7.0]).unwrap();
+    let s = solid_angle([[3e30, 0.0, 0.0], [0.0, 1e-30, 0.0], [0.0, 0.0, 7.0]]);
     assert_eq!(s, octant);
     for (t, tri) in both_constructors(triangles()) {
         let td = unit_vertices(&tri);
@@ -390,12 +391,14 @@ fn non_finite_zero_and_degenerate_inputs_have_defined_answers() {
         SphericalTriangle::new([x, y, [0.0; 3]]),
         Err(SphericalTriangleError::ZeroLength)
     );
-    assert_eq!(solid_angle(x, y, [0.0; 3]), None);
     // Degenerate: collinear, coincident, antipodal, and three directions on one great
     // circle spread over more than half a turn (the arcs bound no region: zero solid
     // angle, not the 2π that atan2(0, negative) would give).
     let spread = [x, [-0.5, 0.866_025_4, 0.0], [-0.5, -0.866_025_4, 0.0]];
-    assert_eq!(solid_angle(spread[0], spread[1], spread[2]), Some(0.0));
+    assert_eq!(
+        SphericalTriangle::new(spread).map(|t| t.solid_angle()),
+        Ok(0.0)
+    );
     for t in [
         [x, y, [1.0, 1.0, 0.0]],
         [x, x, x],

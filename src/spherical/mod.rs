@@ -6,7 +6,7 @@
 //! | item | what |
 //! |---|---|
 //! | [`SphericalTriangle::new`] | three directions (any length) → a triangle, or [`SphericalTriangleError`] |
-//! | [`solid_angle`], [`SphericalTriangle::solid_angle`] | Van Oosterom–Strackee, `2·atan2(\|a·(b×c)\|, 1 + a·b + b·c + c·a)` |
+//! | [`SphericalTriangle::solid_angle`] | Van Oosterom–Strackee, `2·atan2(\|a·(b×c)\|, 1 + a·b + b·c + c·a)` |
 //! | [`SphericalTriangle::sample`] / [`invert`](SphericalTriangle::invert) / [`pdf`](SphericalTriangle::pdf) | Arvo's map `[f32; 2]` ↔ unit direction, density `1/Ω` |
 //! | [`SphericalTriangle::sample_basu_owen`] / [`invert_basu_owen`](SphericalTriangle::invert_basu_owen) | `u32` ↔ unit direction, equal-area Basu–Owen cells |
 //!
@@ -389,16 +389,6 @@ pub struct SphericalTriangle {
     method: Method,
     /// The `f32` fast path's setup, for well-conditioned triangles.
     fast: Option<fast::Fast>,
-}
-
-/// The solid angle of the spherical triangle spanned by `a`, `b`, `c` (any non-zero
-/// lengths) by Van Oosterom & Strackee's formula, in `[0, 2π)`; `None` when a vertex is
-/// zero or not finite.
-#[must_use]
-pub fn solid_angle(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> Option<f32> {
-    SphericalTriangle::new([a, b, c])
-        .ok()
-        .map(|t| t.solid_angle())
 }
 
 /// The errors [`SphericalTriangle::new`] and [`SphericalTriangle::new_precise`] share.

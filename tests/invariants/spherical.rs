@@ -2,7 +2,7 @@
 
 use super::slices;
 use trisample::spherical::{
-    ANTIPODAL_MAX_CHORD, FAST_PATH_BOUND, SphericalTriangle, SphericalTriangleError, solid_angle,
+    ANTIPODAL_MAX_CHORD, FAST_PATH_BOUND, SphericalTriangle, SphericalTriangleError,
 };
 
 /// An `f64` 3-vector (the helpers below are shared with `tests/golden.rs`).
@@ -200,8 +200,8 @@ pub fn triangle(v: [[u32; 3]; 3], u: [u32; 2], s: u32, w: [u32; 3]) {
             assert_eq!(f, p, "off the fast path, new is new_precise: {vertices:?}");
         }
     }
-    triangle_from(v, u, s, w, fast, true);
-    triangle_from(v, u, s, w, precise, false);
+    triangle_from(v, u, s, w, fast);
+    triangle_from(v, u, s, w, precise);
 }
 
 fn triangle_from(
@@ -210,7 +210,6 @@ fn triangle_from(
     s: u32,
     w: [u32; 3],
     result: Result<SphericalTriangle, SphericalTriangleError>,
-    built_by_new: bool,
 ) {
     let [a, b, c] = v.map(|p| p.map(f32::from_bits));
     let finite = [a, b, c].iter().flatten().all(|x| x.is_finite());
@@ -231,10 +230,6 @@ fn triangle_from(
         (0.0..2.0 * core::f32::consts::PI).contains(&omega),
         "Ω = {omega}"
     );
-    if built_by_new {
-        // `solid_angle` is `new(..).solid_angle()`.
-        assert_eq!(solid_angle(a, b, c), Some(omega));
-    }
     let td = vertices.map(|p| unit(d(p)));
     let sign = f64::from(exact_orientation(vertices));
     let bound = containment_bound(&t);

@@ -44,7 +44,7 @@ use trisample::light_sampling::{
     TriangleLightSampler, bilinear_pdf, invert_bilinear, sample_bilinear,
 };
 use trisample::mesh::{self, Mesh, MeshError};
-use trisample::spherical::{SphericalTriangle, solid_angle};
+use trisample::spherical::SphericalTriangle;
 use trisample::triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
 use trisample::{
     Barycentric, Barycentric64, basu_owen, bits, low_distortion, sample_from_f32, sample_from_f64,
@@ -419,7 +419,6 @@ fn exercise() {
 
     // Spherical triangles from any directions.
     let v = any([[0.0f32; 3]; 3]);
-    keep(solid_angle(v[0], v[1], v[2]));
     for t in [
         SphericalTriangle::new([v[0], v[1], v[2]]),
         SphericalTriangle::new_precise([v[0], v[1], v[2]]),
