@@ -1,5 +1,5 @@
 //! Radical inverses: the base-2 and base-4 van der Corput sequences, in O(1) bit
-//! operations, with their inverses (sample → index).
+//! operations; each map is its own inverse (sample → index).
 //!
 //! The base-`b` van der Corput point of index `i` mirrors the base-`b` digits of `i`
 //! about the radix point. As 0.32 samples:
@@ -26,21 +26,20 @@
 //! The seed document's list "0.0, 0.2, 0.1, 0.3, 0.02, …" is the second row: the bit
 //! reversal. The tests of the crate's mapping use the first (the true radical inverse).
 //!
-//! Both maps are involutions on `u32` (reversing twice is the identity), so each
-//! inverse is the map itself; they are given their own names for readability.
+//! Both maps are involutions on `u32` (reversing twice is the identity), so each is
+//! its own inverse: `van_der_corput_base4(van_der_corput_base4(i)) == i`.
 //!
 //! # Example
 //!
 //! ```
 //! use trisample::generators::Sequence;
-//! use trisample::generators::radical_inverse::{
-//!     VanDerCorput4, invert_van_der_corput_base4, van_der_corput_base4,
-//! };
+//! use trisample::generators::radical_inverse::{VanDerCorput4, van_der_corput_base4};
 //!
 //! // The base-4 digits of the index, mirrored: 1 → 0.1₄ = 1/4, 4 = 10₄ → 0.01₄ = 1/16.
 //! assert_eq!(van_der_corput_base4(1), 1 << 30);
 //! assert_eq!(van_der_corput_base4(4), 1 << 28);
-//! assert_eq!(invert_van_der_corput_base4(1 << 28), 4);
+//! // Its own inverse: the index of the point 1/16 is 4.
+//! assert_eq!(van_der_corput_base4(1 << 28), 4);
 //! assert_eq!(VanDerCorput4::new().point(1), 1 << 30);
 //! ```
 
@@ -48,19 +47,12 @@ use super::Sequence;
 use super::scramble::Randomization;
 
 /// Base-2 van der Corput: the 32 bits of `index` reversed (`index` read as a binary
-/// integer, mirrored about the radix point). Defined for every `u32`.
+/// integer, mirrored about the radix point). Defined for every `u32`, and its own
+/// inverse: `van_der_corput_base2(sample)` is the index whose point is `sample`.
 #[inline]
 #[must_use]
 pub const fn van_der_corput_base2(index: u32) -> u32 {
     index.reverse_bits()
-}
-
-/// The index whose base-2 van der Corput point is `sample` (bit reversal is its own
-/// inverse).
-#[inline]
-#[must_use]
-pub const fn invert_van_der_corput_base2(sample: u32) -> u32 {
-    sample.reverse_bits()
 }
 
 /// Swaps the two bits of every base-4 digit (bit pair `2j + 1, 2j`).
@@ -75,7 +67,8 @@ const fn swap_bits_in_digits(x: u32) -> u32 {
 
 /// Base-4 van der Corput (the radical inverse in base 4): the 16 base-4 digits of
 /// `index` in reverse order, as the 0.32 sample `0.d0 d1 … d15` (base 4) where `d0` is
-/// the least significant digit of `index`. Defined for every `u32`.
+/// the least significant digit of `index`. Defined for every `u32`, and its own
+/// inverse: `van_der_corput_base4(sample)` is the index whose point is `sample`.
 ///
 /// Reversing all 32 bits reverses the digit order but also the two bits inside each
 /// digit; swapping them back gives the digit reversal (no loop over digits).
@@ -83,14 +76,6 @@ const fn swap_bits_in_digits(x: u32) -> u32 {
 #[must_use]
 pub const fn van_der_corput_base4(index: u32) -> u32 {
     swap_bits_in_digits(index.reverse_bits())
-}
-
-/// The index whose base-4 van der Corput point is `sample` (digit reversal is its own
-/// inverse).
-#[inline]
-#[must_use]
-pub const fn invert_van_der_corput_base4(sample: u32) -> u32 {
-    van_der_corput_base4(sample)
 }
 
 /// A van der Corput sequence type: point `i` is `randomization.apply(radical(i))`.
@@ -181,10 +166,10 @@ mod tests {
     }
 
     #[test]
-    fn inverses_recover_the_index() {
+    fn each_map_is_its_own_inverse() {
         for i in inputs() {
-            assert_eq!(invert_van_der_corput_base2(van_der_corput_base2(i)), i);
-            assert_eq!(invert_van_der_corput_base4(van_der_corput_base4(i)), i);
+            assert_eq!(van_der_corput_base2(van_der_corput_base2(i)), i);
+            assert_eq!(van_der_corput_base4(van_der_corput_base4(i)), i);
         }
     }
 

@@ -3,8 +3,7 @@
 
 use trisample::LengthError;
 use trisample::generators::radical_inverse::{
-    VanDerCorput2, VanDerCorput4, invert_van_der_corput_base2, invert_van_der_corput_base4,
-    van_der_corput_base2, van_der_corput_base4,
+    VanDerCorput2, VanDerCorput4, van_der_corput_base2, van_der_corput_base4,
 };
 use trisample::generators::random::hash32_pair;
 use trisample::generators::scramble::{
@@ -23,12 +22,12 @@ fn radical_inverse_plain(mut i: u32, digit_bits: u32) -> u32 {
     out
 }
 
-/// Both radical inverses match the digit-peeling definition and invert.
+/// Both radical inverses match the digit-peeling definition and are their own inverses.
 pub fn radical_inverses(i: u32) {
     assert_eq!(van_der_corput_base2(i), radical_inverse_plain(i, 1));
     assert_eq!(van_der_corput_base4(i), radical_inverse_plain(i, 2));
-    assert_eq!(invert_van_der_corput_base2(van_der_corput_base2(i)), i);
-    assert_eq!(invert_van_der_corput_base4(van_der_corput_base4(i)), i);
+    assert_eq!(van_der_corput_base2(van_der_corput_base2(i)), i);
+    assert_eq!(van_der_corput_base4(van_der_corput_base4(i)), i);
 }
 
 /// The leading `bits` bits of `x`.

@@ -146,10 +146,10 @@ uint32_t trisample_radical_inverse_van_der_corput_base2(uint32_t index);
 // Point `index` of the base-4 van der Corput sequence (the Basu–Owen map's input).
 uint32_t trisample_radical_inverse_van_der_corput_base4(uint32_t index);
 
-// The index of a base-2 van der Corput point (its own inverse).
+// The index of a base-2 van der Corput point (the map is its own inverse).
 uint32_t trisample_radical_inverse_invert_van_der_corput_base2(uint32_t sample);
 
-// The index of a base-4 van der Corput point.
+// The index of a base-4 van der Corput point (the map is its own inverse).
 uint32_t trisample_radical_inverse_invert_van_der_corput_base4(uint32_t sample);
 
 // `*out` = point `index` of the base-2 sequence with `r` applied. Errors:

@@ -106,16 +106,16 @@ pub extern "C" fn trisample_radical_inverse_van_der_corput_base4(index: u32) -> 
     radical_inverse::van_der_corput_base4(index)
 }
 
-/// The index of a base-2 van der Corput point (its own inverse).
+/// The index of a base-2 van der Corput point (the map is its own inverse).
 #[unsafe(no_mangle)]
 pub extern "C" fn trisample_radical_inverse_invert_van_der_corput_base2(sample: u32) -> u32 {
-    radical_inverse::invert_van_der_corput_base2(sample)
+    radical_inverse::van_der_corput_base2(sample)
 }
 
-/// The index of a base-4 van der Corput point.
+/// The index of a base-4 van der Corput point (the map is its own inverse).
 #[unsafe(no_mangle)]
 pub extern "C" fn trisample_radical_inverse_invert_van_der_corput_base4(sample: u32) -> u32 {
-    radical_inverse::invert_van_der_corput_base4(sample)
+    radical_inverse::van_der_corput_base4(sample)
 }
 
 /// `*out` = point `index` of the base-2 sequence with `r` applied. Errors:

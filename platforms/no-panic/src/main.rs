@@ -29,8 +29,7 @@ use trisample::generators::lattice::RotatedLattice;
 use trisample::generators::pmj::{self, Pmj02Iter, Variant};
 use trisample::generators::pmj02bn_sampler::{Pmj02BnSampler, permutation_element};
 use trisample::generators::radical_inverse::{
-    VanDerCorput2, VanDerCorput4, invert_van_der_corput_base2, invert_van_der_corput_base4,
-    van_der_corput_base2, van_der_corput_base4,
+    VanDerCorput2, VanDerCorput4, van_der_corput_base2, van_der_corput_base4,
 };
 use trisample::generators::random::{Pcg32, hash32, hash32_pair};
 use trisample::generators::scramble::{
@@ -303,14 +302,7 @@ fn exercise() {
     keep(rng.next_below(any(0)));
     keep(rng.next());
     keep((hash32(any(0)), hash32_pair(any(0), any(0))));
-    keep((
-        van_der_corput_base2(any(0)),
-        invert_van_der_corput_base2(any(0)),
-    ));
-    keep((
-        van_der_corput_base4(any(0)),
-        invert_van_der_corput_base4(any(0)),
-    ));
+    keep((van_der_corput_base2(any(0)), van_der_corput_base4(any(0))));
     keep((cranley_patterson(any(0), any(0)), digit_xor(any(0), any(0))));
     keep((owen_base2(any(0), any(0)), owen_base4(any(0), any(0))));
     let r = randomization();
