@@ -97,8 +97,6 @@ pub trait Mapping {
     type Sample: Copy;
     /// The point type: [`Barycentric`] or [`Barycentric64`].
     type Point: Point;
-    /// The family's name, as the CLI spells it (`basu-owen`, `square-root`, ...).
-    const NAME: &'static str;
     /// The sample to its point.
     fn sample(u: Self::Sample) -> Self::Point;
     /// The point to the sample whose cell contains it.
@@ -148,11 +146,10 @@ pub struct SquareRoot;
 pub struct LowDistortion;
 
 macro_rules! mapping {
-    ($($ty:ident: $sample:ty => $point:ty, $name:literal, $f:path, $inv:path $(, $slice:path)?;)*) => {$(
+    ($($ty:ident: $sample:ty => $point:ty, $f:path, $inv:path $(, $slice:path)?;)*) => {$(
         impl Mapping for $ty {
             type Sample = $sample;
             type Point = $point;
-            const NAME: &'static str = $name;
             #[inline]
             fn sample(u: $sample) -> $point {
                 $f(u)
@@ -173,8 +170,8 @@ macro_rules! mapping {
 
 mapping! {
     // The blocked 16-bit-lane form, equal to the scalar map on every u32.
-    BasuOwen: u32 => Barycentric, "basu-owen", basu_owen::sample, basu_owen::invert, basu_owen::sample_blocked;
-    BasuOwen64: u64 => Barycentric64, "basu-owen-64", basu_owen::sample_64, basu_owen::invert_64;
-    SquareRoot: [u32; 2] => Barycentric, "square-root", square_root::sample, square_root::invert;
-    LowDistortion: [u32; 2] => Barycentric, "low-distortion", low_distortion::sample, low_distortion::invert;
+    BasuOwen: u32 => Barycentric, basu_owen::sample, basu_owen::invert, basu_owen::sample_blocked;
+    BasuOwen64: u64 => Barycentric64, basu_owen::sample_64, basu_owen::invert_64;
+    SquareRoot: [u32; 2] => Barycentric, square_root::sample, square_root::invert;
+    LowDistortion: [u32; 2] => Barycentric, low_distortion::sample, low_distortion::invert;
 }
