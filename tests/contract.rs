@@ -2,6 +2,9 @@
 //! of `tests/contract/cases.txt` whose arguments the crate's types can hold, with the
 //! outcome the table gives. The expected values come from `check_cases.py`'s independent
 //! references, never from this crate.
+//!
+//! A `LengthError`'s fields are checked as the table gives them (`error length needed N
+//! given M`), and an erroring batch must leave its output as it was.
 
 use trisample::generators::pmj::{self, PmjError, Variant};
 use trisample::generators::radical_inverse::VanDerCorput4;
@@ -21,6 +24,11 @@ enum Outcome {
     Value(f64),
     Count(usize),
     Choice(&'static str),
+    /// `error length needed N given M`: a `LengthError`'s two fields.
+    Length {
+        needed: usize,
+        given: usize,
+    },
 }
 
 /// The case cannot be expressed with the crate's argument types (the type system is the
@@ -61,6 +69,41 @@ fn count(arg: &[&str]) -> Result<usize, NotApplicable> {
         .iter()
         .map(|t| t.parse::<usize>().map_err(|_| NotApplicable))
         .collect::<Result<Vec<_>, _>>()?)
+}
+
+/// Two lengths (`n m`, `sets given`).
+fn two_lengths(args: &[&str]) -> Result<[usize; 2], NotApplicable> {
+    let v = args
+        .iter()
+        .map(|t| t.parse::<usize>().map_err(|_| NotApplicable))
+        .collect::<Result<Vec<_>, _>>()?;
+    <[usize; 2]>::try_from(v).map_err(|_| NotApplicable)
+}
+
+/// The `n` samples of the slice ops: any values do, here `k · 2654435769 mod 2^32`.
+fn weyl_samples(n: usize) -> Vec<u32> {
+    (0..n)
+        .map(|k| (k as u32).wrapping_mul(2_654_435_769))
+        .collect()
+}
+
+/// A batch's outcome: `count n` with every output checked by `good`, or the error's
+/// fields with nothing written (`untouched`).
+fn batch_outcome(
+    result: Result<(), trisample::LengthError>,
+    n: usize,
+    good: bool,
+    untouched: bool,
+) -> Outcome {
+    match result {
+        Ok(()) if good => Outcome::Count(n),
+        Ok(()) => Outcome::Error("wrong outputs"),
+        Err(_) if !untouched => Outcome::Error("an error, but something was written"),
+        Err(e) => Outcome::Length {
+            needed: e.needed,
+            given: e.given,
+        },
+    }
 }
 
 fn generator_kind(e: GeneratorError) -> &'static str {
@@ -182,6 +225,40 @@ fn run(op: &str, args: &[&str]) -> Result<Outcome, NotApplicable> {
             };
             Outcome::Value(light_sampler(scene)?.pdf([dx, dy, dz]).into())
         }
+        "basu_owen_sample_slice" => {
+            use trisample::Mapping;
+            let [n, m] = two_lengths(args)?;
+            let u = weyl_samples(n);
+            let filler = basu_owen::sample(0xa5a5_a5a5);
+            let mut out = vec![filler; m];
+            let r = BasuOwen::sample_slice(&u, &mut out);
+            let good = out.iter().zip(&u).all(|(p, &u)| *p == basu_owen::sample(u));
+            batch_outcome(r, n, good, out.iter().all(|p| *p == filler))
+        }
+        "basu_owen_invert_slice" => {
+            use trisample::Mapping;
+            let [n, m] = two_lengths(args)?;
+            let u = weyl_samples(n);
+            let points: Vec<Barycentric> = u.iter().map(|&u| basu_owen::sample(u)).collect();
+            let mut out = vec![0xa5a5_a5a5; m];
+            let r = BasuOwen::invert_slice(&points, &mut out);
+            let good = out == u;
+            batch_outcome(r, n, good, out.iter().all(|&w| w == 0xa5a5_a5a5))
+        }
+        "pmj02bn_tables" => {
+            use trisample::generators::pmj02bn_sampler::Pmj02BnSampler;
+            // The tables' values do not matter to `new`'s length check.
+            let [sets, given] = two_lengths(args)?;
+            let tables = vec![[0u32; 2]; given];
+            match Pmj02BnSampler::new(&tables, sets, 0) {
+                Ok(s) => Outcome::Count(s.set_len()),
+                Err(GeneratorError::Length(e)) => Outcome::Length {
+                    needed: e.needed,
+                    given: e.given,
+                },
+                Err(e) => Outcome::Error(generator_kind(e)),
+            }
+        }
         other => panic!("cases.txt: unknown op {other}"),
     })
 }
@@ -202,6 +279,13 @@ fn expected(expect: &str) -> (Outcome, f64) {
     let t: Vec<&str> = expect.split_whitespace().collect();
     let kind = |k: &str| -> &'static str { Box::leak(k.to_owned().into_boxed_str()) };
     match t.as_slice() {
+        ["error", "length", "needed", n, "given", m] => (
+            Outcome::Length {
+                needed: n.parse().unwrap(),
+                given: m.parse().unwrap(),
+            },
+            0.0,
+        ),
         ["error", k] => (Outcome::Error(kind(k)), 0.0),
         ["words", w @ ..] => (
             Outcome::Words(w.iter().map(|x| x.parse().unwrap()).collect()),
@@ -255,9 +339,9 @@ fn every_case_the_crate_can_express_gives_the_tabled_outcome() {
         failures.join("\n")
     );
     // Every op of the table has a Rust form: the suite cannot pass by skipping.
-    assert_eq!(ops_run.len(), 13, "ops run: {ops_run:?}");
+    assert_eq!(ops_run.len(), 16, "ops run: {ops_run:?}");
     assert!(
-        applied >= 101,
+        applied >= 114,
         "only {applied} cases applied ({not_applicable} not applicable)"
     );
     println!("contract: {applied} applied, {not_applicable} not applicable (types)");

@@ -423,7 +423,14 @@ fn run_case(c: &Case) -> Ran {
         "bilinear_pdf" | "light_strategy" | "light_pdf" => {
             Ran::NotApplicable("the tool has no light-sampling command")
         }
-        _ => Ran::NotApplicable("an op the tool does not have"),
+        "basu_owen_sample_slice" | "basu_owen_invert_slice" => {
+            Ran::NotApplicable("the tool streams: its output is as long as its input")
+        }
+        "pmj02bn_tables" => Ran::NotApplicable("the tool has no Pmj02BnSampler"),
+        other => panic!(
+            "{}: cases.txt has op `{other}`, which this runner does not know",
+            c.id
+        ),
     }
 }
 

@@ -14,7 +14,10 @@ Nothing here calls the crate. The references:
   3e-4 and 6.22 sr on Van Oosterom and Strackee's solid angle in f64; the area density
   r^2 / (A |cos|) at the ray's hit point), with exact rational tests for degenerate
   lights and receivers on the light's plane;
-- generators: the count asked for, or the documented error for counts outside the domain.
+- generators: the count asked for, or the documented error for counts outside the domain;
+- error fields: the lengths a call needs and is given, from the op's definition (a batch
+  needs an output as long as its input; pmj02bn tables need the smallest non-zero
+  multiple of `sets` at or above their length, found by search, none when `sets` is 0).
 
 Usage: check_cases.py [--write] [cases.txt]. Without --write it exits 1 on the first
 case whose expectation disagrees (CI); with --write it fills in every `value x` and the
@@ -295,6 +298,32 @@ def bo_invert(args):
     return ("skip",)  # valid words: checked by the runners' round trips
 
 
+def lengths(args):
+    """The op's two non-negative integer arguments."""
+    v = [parse_int(t) for t in args]
+    assert len(v) == 2 and all(x is not None and x >= 0 for x in v), f"two lengths: {args}"
+    return v
+
+
+def slice_op(args):
+    """A batch of `n` inputs into an output with room for `m` points: it needs `n`."""
+    n, m = lengths(args)
+    return ("count", n) if m == n else ("error", "length", n, m)
+
+
+def pmj02bn_tables(args):
+    """`given` points of tables for `sets` sequences: they need a whole, non-zero number
+    of points per sequence, the smallest such length at or above `given` (0 when `sets` is
+    0: no length has a whole number of points in each of no sequences)."""
+    sets, given = lengths(args)
+    if sets == 0:
+        return ("error", "length", 0, given)
+    needed = next(k for k in range(max(given, 1), given + sets + 1) if k % sets == 0)
+    if needed == given:
+        return ("count", given // sets)
+    return ("error", "length", needed, given)
+
+
 def roundtrip(args):
     u = parse_int(args[9])
     assert u is not None and 0 <= u < U32
@@ -315,6 +344,9 @@ OPS = {
     "bilinear_pdf": bilinear_pdf,
     "light_strategy": light_strategy,
     "light_pdf": light_pdf,
+    "basu_owen_sample_slice": slice_op,
+    "basu_owen_invert_slice": slice_op,
+    "pmj02bn_tables": pmj02bn_tables,
 }
 
 
@@ -338,6 +370,11 @@ def main():
         ok = True
         if ref[0] == "skip":
             pass
+        elif ref[0] == "error" and len(ref) == 4:
+            # A length error's fields: they must differ, or swapping them would pass.
+            _, kind, needed, given = ref
+            assert needed != given, f"{cid}: needed = given = {needed}, a swap could not fail"
+            ok = exp == ["error", kind, "needed", str(needed), "given", str(given)]
         elif ref[0] == "error":
             ok = exp == ["error", ref[1]]
         elif ref[0] == "words":

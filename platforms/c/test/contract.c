@@ -8,7 +8,8 @@
  * -1), or a wrong number of tokens for a fixed signature, is "not applicable: type",
  * as the C compiler would refuse such a call. Expected errors must be their
  * TRISAMPLE_ERROR_<KIND> code with nothing written; words must be exact; `value V rel
- * R` within R·|V| (exactly V when V is not finite).
+ * R` within R·|V| (exactly V when V is not finite). A C status is a code, no fields:
+ * `error length needed N given M` checks the code and counts "fields not exposed".
  *
  * Prints one line per failed case (with its id and line), then
  *   contract: N applied, M not applicable (...), F failed
@@ -36,7 +37,14 @@
  * whose points do not fit is "not applicable: memory" (none in the table today).
  */
 #define BUF_WORDS ((1u << 18) + (1u << 16))
-static uint32_t buf[BUF_WORDS];
+/* Aligned for a double too (fixed_triangle_area's area): a bare uint32_t array is
+ * 8-byte aligned on Arm only by luck of the layout. */
+static union {
+  uint32_t words[BUF_WORDS];
+  double d;
+  uint64_t u;
+} buf_storage;
+#define buf (buf_storage.words)
 /* Bytes at the start of buf that must still be the filler after an error. */
 #define WATCHED 256
 
@@ -60,6 +68,7 @@ struct want {
   int nwords;
   double value, rel;
   uint64_t count;
+  int fields; /* `error KIND needed N given M`: fields C cannot report */
 };
 
 /* ---- token conversions: the whole token, in range, or "does not fit the type" ---- */
@@ -381,8 +390,18 @@ static const struct {
 #define NOPS ((int)(sizeof OPS / sizeof OPS[0]))
 static int applied_by_op[NOPS];
 
-/* The ops of the table that the C API does not have: skipped and counted. */
-static const char *const ABSENT[] = {"light_choice", "bilinear_pdf", "light_strategy", "light_pdf"};
+/* The ops of the table that the C API does not have: skipped and counted, with why. */
+static const struct {
+  const char *name, *why;
+} ABSENT[] = {
+    {"light_choice", "C has no light_choice"},
+    {"bilinear_pdf", "C has no light sampling"},
+    {"light_strategy", "C has no light sampling"},
+    {"light_pdf", "C has no light sampling"},
+    {"basu_owen_sample_slice", "C's slice forms take one count n for input and output"},
+    {"basu_owen_invert_slice", "C's slice forms take one count n for input and output"},
+    {"pmj02bn_tables", "C has no Pmj02BnSampler"},
+};
 
 static const struct {
   const char *name;
@@ -447,6 +466,15 @@ static int parse_want(char *s, struct want *w) {
   if (n < 1) {
     return 0;
   }
+  if (strcmp(tok[0], "error") == 0 && n == 6) {
+    /* The fields must be numbers; C then checks the kind alone. */
+    if (strcmp(tok[2], "needed") != 0 || strcmp(tok[4], "given") != 0 ||
+        !to_unsigned(tok[3], UINT64_MAX, &c) || !to_unsigned(tok[5], UINT64_MAX, &c)) {
+      return 0;
+    }
+    w->fields = 1;
+    n = 2;
+  }
   if (strcmp(tok[0], "error") == 0 && n == 2) {
     for (k = 0; k < sizeof KINDS / sizeof KINDS[0]; k++) {
       if (strcmp(tok[1], KINDS[k].name) == 0) {
@@ -502,6 +530,7 @@ static int valid_id(const char *s) {
 static char ids[MAX_IDS][MAX_ID];
 static int nids = 0;
 static int failed = 0, applied = 0, na_type = 0, na_memory = 0, na_op = 0, malformed = 0;
+static int fields_not_exposed = 0;
 
 /* Compares what the op gave with the expectation; prints and counts a failure. */
 static void judge(const char *id, int line, const char *op, const struct want *w,
@@ -634,10 +663,10 @@ static void run_line(const char *raw, int line) {
   }
   if (k == NOPS) {
     for (j = 0; j < sizeof ABSENT / sizeof ABSENT[0]; j++) {
-      if (strcmp(ABSENT[j], field[1]) == 0) {
+      if (strcmp(ABSENT[j].name, field[1]) == 0) {
         na_op++;
-        printf("n/a  %s (line %d, %s): not applicable: C has no %s\n", field[0], line,
-               field[1], field[1]);
+        printf("n/a  %s (line %d, %s): not applicable: %s\n", field[0], line, field[1],
+               ABSENT[j].why);
         return;
       }
     }
@@ -672,6 +701,7 @@ static void run_line(const char *raw, int line) {
   }
   applied++;
   applied_by_op[k]++;
+  fields_not_exposed += w.fields;
   untouched = 1;
   for (j = 0; j < WATCHED; j++) {
     if (((const unsigned char *)buf)[j] != 0xa5) {
@@ -700,8 +730,8 @@ int main(void) {
   }
   printf("\n");
   printf("contract: %d applied, %d not applicable (type %d, op not in C %d, memory %d), "
-         "%d failed\n",
+         "%d failed; error fields not exposed (the code checked) %d\n",
          applied, na_type + na_op + na_memory, na_type, na_op, na_memory,
-         failed + malformed + missing);
+         failed + malformed + missing, fields_not_exposed);
   return failed || malformed || missing ? 1 : 0;
 }

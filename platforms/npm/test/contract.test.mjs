@@ -17,6 +17,12 @@
 // area, the pmj02 region and data below it, the stack, across the arena's end, after it,
 // pages grown by the caller, or detached by the growth) `error invalid_argument` naming
 // the argument. Then every case must still give its outcome on the same instance.
+//
+// Error fields: `error length needed N given M` is a TrisampleError of code -3 whose
+// message states the lengths; FIELDS says how to read them from an op's message (npm
+// counts words: 3 per point for basuOwenSampleInto's out), and the runner checks both
+// numbers. An op whose message states no lengths checks the code and counts the case as
+// "fields not exposed".
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -59,6 +65,9 @@ function parse(text) {
     const [kind, ...rest] = expect.split(/\s+/);
     let e;
     if (kind === 'error' && rest.length === 1 && rest[0] in CODES) e = { kind, code: CODES[rest[0]], name: rest[0] };
+    else if (kind === 'error' && rest.length === 5 && rest[0] in CODES && rest[1] === 'needed' && rest[3] === 'given') {
+      e = { kind, code: CODES[rest[0]], name: rest[0], needed: number(rest[2], id), given: number(rest[4], id) };
+    }
     else if (kind === 'words' && rest.length > 0) e = { kind, words: rest.map((w) => number(w, id)) };
     else if (kind === 'value' && rest.length === 3 && rest[1] === 'rel') {
       e = { kind, value: number(rest[0], id), rel: number(rest[2], id) };
@@ -88,7 +97,28 @@ const OPS = {
   van_der_corput4: ([n]) => ({ count: ts.vanDerCorput4(n).length }),
   sobol02: ([n]) => ({ count: ts.sobol02(n).length / 2 }),
   pmj02: ([n]) => ({ count: ts.pmj02(n).length / 2 }),
+  // `n` samples (k · 2654435769 mod 2^32) into an `out` with room for `m` points: the
+  // points must be those of basuOwenSample, or on an error `out` untouched.
+  basu_owen_sample_slice: ([n, m]) => {
+    const u = weyl(n), out = new Uint32Array(3 * m).fill(FILLER);
+    untouchedOnError(out, () => ts.basuOwenSampleInto(u, out));
+    for (let k = 0; k < n; k++) assert.deepEqual(words(out.subarray(3 * k, 3 * k + 3)), words(ts.basuOwenSample(u[k])));
+    return { count: out.length / 3 };
+  },
+  basu_owen_invert_slice: ([n, m]) => {
+    const u = weyl(n), out = new Uint32Array(m).fill(FILLER);
+    untouchedOnError(out, () => ts.basuOwenInvertInto(ts.basuOwenSampleSlice(u), out));
+    assert.deepEqual(words(out), words(u));
+    return { count: out.length };
+  },
 };
+// How an op's length error states its fields: the message's two numbers (needed, then
+// given) and the unit they count in, `scale` numbers per unit of the table's fields.
+const FIELDS = {
+  basu_owen_sample_slice: { pattern: /: out must hold exactly (\d+) numbers, got (\d+)$/, scale: 3 },
+  basu_owen_invert_slice: { pattern: /: out must hold exactly (\d+) numbers, got (\d+)$/, scale: 1 },
+};
+const fieldRuns = { checked: new Set(), notExposed: new Set() }; // case ids
 // The ops npm does not have (the contract's README): skipped, counted.
 const ABSENT = {
   fixed_triangle_area: 'npm has no fixed-point (i32) triangle',
@@ -96,7 +126,20 @@ const ABSENT = {
   bilinear_pdf: 'npm has no light sampling',
   light_strategy: 'npm has no light sampling',
   light_pdf: 'npm has no light sampling',
+  pmj02bn_tables: 'npm has no Pmj02BnSampler (its pmj02 option blueNoise fills one sequence)',
 };
+
+const FILLER = 0xa5a5a5a5;
+const weyl = (n) => Uint32Array.from({ length: n }, (_, k) => Math.imul(k, 2654435769) >>> 0);
+/** Runs `call`; if it throws, `out` must still hold only FILLER (nothing written). */
+function untouchedOnError(out, call) {
+  try {
+    call();
+  } catch (err) {
+    assert.ok(out.every((w) => w === FILLER), `an error (${err.message}), but out was written`);
+    throw err;
+  }
+}
 
 function check(c, run = () => OPS[c.op](c.args)) {
   const e = c.expect;
@@ -104,6 +147,18 @@ function check(c, run = () => OPS[c.op](c.args)) {
     assert.throws(run, (err) => {
       assert.ok(err instanceof TrisampleError, `${c.id}: a TrisampleError, got ${err}`);
       assert.equal(err.code, e.code, `${c.id}: code of "${err.message}" (expected ${e.name})`);
+      if (e.needed !== undefined) {
+        const f = FIELDS[c.op];
+        if (f === undefined) {
+          fieldRuns.notExposed.add(c.id);
+          return true;
+        }
+        const m = f.pattern.exec(err.message);
+        assert.ok(m, `${c.id}: "${err.message}" states no lengths (${f.pattern})`);
+        assert.deepEqual([Number(m[1]), Number(m[2])], [f.scale * e.needed, f.scale * e.given],
+          `${c.id}: "${err.message}": needed ${e.needed}, given ${e.given} (×${f.scale})`);
+        fieldRuns.checked.add(c.id);
+      }
       return true;
     });
     return;
@@ -212,6 +267,8 @@ test('contract: every op npm has ran (not vacuous), and the count of what did no
   t.diagnostic(`contract: ${cases.length} cases, ${total} applied, ${na} not applicable ` +
     `(${[...notApplicable].map(([op, n]) => `${op} ${n}`).join(', ') || 'none'})`);
   t.diagnostic(`contract: applied by op: ${[...applied].map(([op, n]) => `${op} ${n}`).join(', ')}`);
+  t.diagnostic(`contract: error fields: ${fieldRuns.checked.size} cases checked from the message, ${fieldRuns.notExposed.size} not exposed`);
+  assert.ok(fieldRuns.checked.size > 0, 'no error fields checked');
   t.diagnostic(`contract: views of the module's memory: ${viewRuns.arena} runs in the arena (the case's outcome), ` +
     `${viewRuns.refused} elsewhere (refused), ${viewRuns.unheld} cases whose tokens no typed array holds`);
   for (const [op, n] of applied) assert.ok(n > 0, `no case of ${op} in ${file}`);

@@ -6,7 +6,9 @@ Python is a dynamic surface: each token reaches the function as a user would typ
 (integers as int, decimals as float, nan/inf/-inf as float, bare words as str), so
 no case is skipped for its argument types. An expected `error KIND` is the exception
 class and message below (the message names the argument); nothing else may escape,
-a PanicException (a BaseException) included.
+a PanicException (a BaseException) included. An `error length needed N given M` of an
+op the package has would check the kind and count "fields not exposed" (its messages
+state shapes, not a LengthError's fields); none has one today.
 """
 
 from __future__ import annotations
@@ -69,6 +71,9 @@ ABSENT = {
     "bilinear_pdf": "no light sampling in the package",
     "light_strategy": "no light sampling in the package",
     "light_pdf": "no light sampling in the package",
+    "basu_owen_sample_slice": "the package allocates its outputs (no out= form): no length to mismatch",
+    "basu_owen_invert_slice": "the package allocates its outputs (no out= form): no length to mismatch",
+    "pmj02bn_tables": "no Pmj02BnSampler in the package",
 }
 
 
@@ -86,8 +91,11 @@ def parse(text: str):
         ids.add(cid)
         kind, *rest = expect.split()
         if kind == "error":
-            assert len(rest) == 1, f"line {n}: {expect}"
-            e = ("error", rest[0])
+            # `error KIND`, or `error KIND needed N given M` (the fields this surface
+            # does not expose: the kind is checked, the case counted).
+            fields = len(rest) == 5 and rest[1::2] == ["needed", "given"]
+            assert len(rest) == 1 or fields, f"line {n}: {expect}"
+            e = ("error", rest[0]) + ((int(rest[2]), int(rest[4])) if fields else ())
         elif kind == "words":
             e = ("words", [int(w) for w in rest])
         elif kind == "count":
@@ -105,7 +113,7 @@ CASES = parse(CASES_FILE.read_text())
 
 def check(op, args, expect, cid):
     call, argument = OPS[op]
-    kind, want = expect
+    kind, want = expect[:2]
     if kind == "error":
         assert want in ERRORS, f"{cid}: the runner has no mapping for error {want}"
         classes, pattern = ERRORS[want]
@@ -140,6 +148,7 @@ def test_case(line, cid, op, args, expect):
 def test_every_op_ran_and_what_did_not_apply():
     applied = Counter(c[2] for c in CASES if c[2] in OPS)
     absent = Counter(c[2] for c in CASES if c[2] not in OPS)
+    fields = sum(1 for c in CASES if c[2] in OPS and len(c[4]) == 4)
     for op in OPS:
         assert applied[op] > 0, f"no case of {op} in {CASES_FILE}: the runner ran nothing for it"
     for op in absent:
@@ -148,5 +157,6 @@ def test_every_op_ran_and_what_did_not_apply():
         f"contract: {len(CASES)} cases, {sum(applied.values())} applied "
         f"({', '.join(f'{k} {v}' for k, v in applied.items())}), "
         f"{sum(absent.values())} not applicable "
-        f"({', '.join(f'{k} {v}' for k, v in absent.items())})"
+        f"({', '.join(f'{k} {v}' for k, v in absent.items())}); "
+        f"error fields not exposed (the kind checked): {fields}"
     )

@@ -7,10 +7,31 @@
 //! - `basu_owen_invert`: the checked form a shader writes, `trisample_is_point(b)` then
 //!   `trisample_basu_owen_invert(b)`: `error not_a_point` when the words are no point.
 //!   Fewer or more than three words, or a token no `u32` holds: not applicable.
-//! - every other op (areas, spherical triangles, counts of generated points,
-//!   light_choice, light sampling): not applicable, the library has no such function.
+//! - every other op of [`NO_GPU_FUNCTION`] (areas, spherical triangles, counts of
+//!   generated points, light_choice, light sampling, the slice and table ops of the error
+//!   fields): not applicable, the library has no such function. An op in neither list
+//!   fails the test: this runner must learn every op of the table.
 
 use trisample_gpu_check::{Gpu, check_kernel_wgsl, generate, op, request, run_requests};
+
+/// The table's ops the WGSL library has no function for.
+const NO_GPU_FUNCTION: &[&str] = &[
+    "triangle_area",
+    "triangle_roundtrip",
+    "fixed_triangle_area",
+    "spherical_solid_angle",
+    "van_der_corput4",
+    "sobol02",
+    "pmj02",
+    "light_choice",
+    "bilinear_pdf",
+    "light_strategy",
+    "light_pdf",
+    // A shader maps one sample per invocation: no slice, so no length to mismatch.
+    "basu_owen_sample_slice",
+    "basu_owen_invert_slice",
+    "pmj02bn_tables",
+];
 
 #[derive(Debug)]
 enum Case {
@@ -39,10 +60,11 @@ fn every_case_the_gpu_can_express_gives_the_tabled_outcome() {
                 type_na += 1;
                 continue;
             }
-            _ => {
+            (other, _) if NO_GPU_FUNCTION.contains(&other) => {
                 op_na += 1;
                 continue;
             }
+            (other, _) => panic!("{id}: cases.txt has op {other}, which this runner does not know"),
         };
         cases.push((id, case, expect));
     }
