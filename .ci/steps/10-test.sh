@@ -5,3 +5,5 @@
 set -euo pipefail
 python3 tests/contract/check_cases.py
 cargo test
+# The usage examples (`cargo test` has built them): each run, its output checked against independent values.
+python3 tools/check_examples.py

@@ -4,7 +4,7 @@
 //! The tile is a 64 x 64 void-and-cluster rank array (Ulichney 1993: toroidal Gaussian
 //! energy with sigma 1.5, the initial-pattern relaxation, then the three ranking
 //! phases), shipped as `u16` ranks in [`TILE`]: **8 KiB of flash**. It is made by
-//! `cargo run --release --example blue_noise_tile` from `tools/void_and_cluster.rs`, in
+//! `cargo run --release -p blue_noise_tile` from `tools/void_and_cluster.rs`, in
 //! integer energies, and `tests/blue_noise_tile.rs` regenerates it and checks that it
 //! equals the shipped table.
 //!
