@@ -78,7 +78,7 @@ def rust_mappings(text):
         if not line:
             continue
         m = re.fullmatch(
-            r"(\w+)\s*:\s*[^=]+=>\s*\w+\s*,\s*\"[^\"]*\"\s*,\s*(\w+)::(\w+)\s*,\s*(\w+)::(\w+)"
+            r"(\w+)\s*:\s*[^=]+=>\s*\w+\s*,\s*(\w+)::(\w+)\s*,\s*(\w+)::(\w+)"
             r"(?:\s*,\s*[\w:]+)?\s*;",
             line,
         )
