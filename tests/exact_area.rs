@@ -5,11 +5,12 @@
 //! `6·2^-53` for `i32` ones. Issue 20's defect 1 (the Gram form cancelled: area 0 for
 //! `[[1,0,0],[1,1e-9,0],[0,0,0]]`, 10% off for a thin triangle far from the origin).
 
+mod common;
 mod invariants;
 
 use invariants::area::{check_f32, check_i32, scaled, twice_area_squared};
 use num_bigint::BigInt;
-use rand::{Rng, SeedableRng};
+use rand::Rng;
 use trisample::triangle::mapping::BasuOwen;
 use trisample::{FixedTriangle, Triangle};
 
@@ -39,7 +40,7 @@ fn the_issue_cases_have_their_exact_areas() {
 /// every vertex rounded to f32 (the exact area is of the rounded vertices).
 #[test]
 fn random_thin_triangles_are_within_the_derived_bound() {
-    let mut rng = rand_pcg::Pcg64::seed_from_u64(20);
+    let mut rng = common::rng(20);
     let n = if cfg!(miri) { 20 } else { 20_000 };
     for _ in 0..n {
         let scale = 10f64.powf(rng.random_range(-15.0..15.0));
@@ -102,7 +103,7 @@ fn huge_tiny_and_exactly_degenerate_triangles() {
 
 #[test]
 fn fixed_triangles_are_within_1e_15_of_the_exact_area() {
-    let mut rng = rand_pcg::Pcg64::seed_from_u64(21);
+    let mut rng = common::rng(21);
     let n = if cfg!(miri) { 20 } else { 20_000 };
     for k in 0..n {
         let mut v: [[i32; 3]; 3] = core::array::from_fn(|_| core::array::from_fn(|_| rng.random()));

@@ -4,7 +4,9 @@
 //! trip), and the triangle-light sampler against Lambert's formula for the irradiance
 //! from a polygon (the estimator's mean over many seeds, both forms, both gates).
 
-use trisample::generators::random::Pcg32;
+mod common;
+
+use rand::{Rng, RngCore};
 use trisample::light_sampling::{
     LightSample, MAX_SPHERICAL_SAMPLE_AREA, MIN_COSINE_WEIGHT, MIN_SPHERICAL_SAMPLE_AREA, Strategy,
     TriangleLightSampler, bilinear_pdf, invert_bilinear, sample_bilinear,
@@ -20,10 +22,6 @@ const WEIGHTS: [[f32; 4]; 7] = [
     [1e-3, 1e3, 1.0, 0.5],
     [0.5, 0.5, 0.5, 0.01],
 ];
-
-fn rng_f32(r: &mut Pcg32) -> f32 {
-    (r.next_u32() >> 8) as f32 / 16_777_216.0
-}
 
 /// The bilinear density in f64, from its definition (not the crate's code).
 fn density(x: f64, y: f64, w: [f32; 4]) -> f64 {
@@ -66,11 +64,11 @@ fn linear_quantile(u: f64, a: f64, b: f64) -> f64 {
 
 #[test]
 fn sample_bilinear_inverts_the_marginal_and_conditional_cdfs() {
-    let mut r = Pcg32::from_seed(23);
+    let mut r = common::rng(23);
     for w in WEIGHTS {
         let wd = w.map(f64::from);
         for _ in 0..2000 {
-            let u = [rng_f32(&mut r), rng_f32(&mut r)];
+            let u = r.random::<[f32; 2]>();
             let [x, y] = sample_bilinear(u, w).map(f64::from);
             assert!((0.0..1.0).contains(&x) && (0.0..1.0).contains(&y));
             // Against the closed-form quantiles.
@@ -108,10 +106,10 @@ fn sample_bilinear_inverts_the_marginal_and_conditional_cdfs() {
 
 #[test]
 fn invert_bilinear_round_trips() {
-    let mut r = Pcg32::from_seed(7);
+    let mut r = common::rng(7);
     for w in WEIGHTS {
         for _ in 0..5000 {
-            let u = [rng_f32(&mut r), rng_f32(&mut r)];
+            let u = r.random::<[f32; 2]>();
             let back = invert_bilinear(sample_bilinear(u, w), w);
             for k in 0..2 {
                 assert!((back[k] - u[k]).abs() < 3e-5, "{w:?} {u:?} → {back:?}");
@@ -273,7 +271,7 @@ fn estimate(c: &Case, basu_owen: bool, seeds: u32, per_seed: u32) -> (f64, f64) 
     let n = widen(c.normal);
     let mut means = Vec::new();
     for seed in 0..seeds {
-        let mut r = Pcg32::from_seed(1000 + seed);
+        let mut r = common::rng(u64::from(1000 + seed));
         let shift = r.next_u32();
         let mut sum = 0.0;
         for k in 0..per_seed {
@@ -284,7 +282,7 @@ fn estimate(c: &Case, basu_owen: bool, seeds: u32, per_seed: u32) -> (f64, f64) 
                     | (k.reverse_bits() << 1 & 0xaaaa_aaaa) >> 1;
                 sampler.sample_basu_owen(vdc.wrapping_add(shift))
             } else {
-                sampler.sample([rng_f32(&mut r), rng_f32(&mut r)])
+                sampler.sample(r.random::<[f32; 2]>())
             };
             if let Some(s) = s {
                 sum += integrand(n, &s) / f64::from(s.pdf);
@@ -343,7 +341,7 @@ fn both_estimators_are_unbiased_against_lamberts_formula() {
 
 #[test]
 fn samples_lie_on_the_light_and_their_density_is_pdf() {
-    let mut r = Pcg32::from_seed(99);
+    let mut r = common::rng(99);
     for c in cases() {
         let sampler = TriangleLightSampler::new(c.light, c.receiver, c.normal);
         let v = c.light.map(widen);
@@ -351,7 +349,7 @@ fn samples_lie_on_the_light_and_their_density_is_pdf() {
         let x = widen(c.receiver);
         for k in 0..3000u32 {
             let s = if k % 2 == 0 {
-                sampler.sample([rng_f32(&mut r), rng_f32(&mut r)])
+                sampler.sample(r.random::<[f32; 2]>())
             } else {
                 sampler.sample_basu_owen(r.next_u32())
             };
@@ -439,12 +437,12 @@ fn near_the_plane_area_samples_are_uniform() {
     assert_eq!(sampler.strategy(), Strategy::Area);
     let v = c.light.map(widen);
     let area = 0.5 * norm(cross(sub(v[1], v[0]), sub(v[2], v[0])));
-    let mut r = Pcg32::from_seed(3);
+    let mut r = common::rng(3);
     let n = 200_000;
     let (mut m, mut m2) = ([0.0; 3], 0.0);
     for k in 0..n {
         let s = if k % 2 == 0 {
-            sampler.sample([rng_f32(&mut r), rng_f32(&mut r)])
+            sampler.sample(r.random::<[f32; 2]>())
         } else {
             sampler.sample_basu_owen(r.next_u32())
         }
@@ -479,26 +477,26 @@ fn near_the_plane_area_samples_are_uniform() {
 fn the_warp_corners_are_the_vertices_arvos_map_puts_there() {
     // Corner (0,0) → b, (0,1) → a, (1,1) → c of SphericalTriangle::sample, including
     // triangles with a side longer than 165.6° (relabelled by SphericalTriangle::new).
-    let mut r = Pcg32::from_seed(5);
+    let mut r = common::rng(5);
     let mut relabelled = 0;
     for k in 0..4000 {
         let mut v = [[0.0f32; 3]; 3];
         for p in &mut v {
             *p = [
-                rng_f32(&mut r) * 4.0 - 2.0,
-                rng_f32(&mut r) * 0.2 + 0.01,
-                rng_f32(&mut r) * 4.0 - 2.0,
+                r.random::<f32>() * 4.0 - 2.0,
+                r.random::<f32>() * 0.2 + 0.01,
+                r.random::<f32>() * 4.0 - 2.0,
             ];
         }
         if k % 2 == 0 {
             // A receiver just below a wide light: long sides.
             v = [
                 [-3.0, 0.02, -0.1],
-                [3.0, 0.02 + rng_f32(&mut r) * 0.01, 0.2],
-                [rng_f32(&mut r), 0.03, 2.0],
+                [3.0, 0.02 + r.random::<f32>() * 0.01, 0.2],
+                [r.random::<f32>(), 0.03, 2.0],
             ];
         }
-        let normal = [rng_f32(&mut r) - 0.5, 1.0, rng_f32(&mut r) - 0.5];
+        let normal = [r.random::<f32>() - 0.5, 1.0, r.random::<f32>() - 0.5];
         let s = TriangleLightSampler::new(v, [0.0; 3], normal);
         let Some(w) = s.weights() else { continue };
         let t = SphericalTriangle::new(v).unwrap();

@@ -1,11 +1,13 @@
 //! Heitz's low-distortion map against the exact rational formula: exactness of both
 //! directions, uniformity, f32 agreement.
 
+mod common;
 mod mapping_common;
 
+use common::TestRng;
 use mapping_common::{assert_uniform_over_cells, max_mean, sample_pairs};
 use proptest::prelude::*;
-use trisample::generators::random::Pcg32;
+use rand::RngCore;
 use trisample::{Barycentric, LengthError, low_distortion, sample_to_f32};
 
 /// Heitz's formula in exact rationals: `[b0, b1, b2]` in units of `2^-33`.
@@ -42,7 +44,7 @@ fn check(u: [u32; 2]) {
 }
 
 /// A random point of the triangle with b2 > 0.
-fn random_point(rng: &mut Pcg32) -> Barycentric {
+fn random_point(rng: &mut TestRng) -> Barycentric {
     loop {
         let (b0, b1) = (rng.next_u32(), rng.next_u32());
         let s = u64::from(b0) + u64::from(b1);
@@ -72,7 +74,7 @@ fn edges_corners_and_the_diagonal() {
     for u in sample_pairs(11, 0) {
         check(u);
     }
-    let mut rng = Pcg32::from_seed(12);
+    let mut rng = common::rng(12);
     for _ in 0..100_000 {
         let a = rng.next_u32();
         for u in [[a, a], [a, a.wrapping_add(1)], [a.wrapping_add(1), a]] {

@@ -2,8 +2,10 @@
 //! largest-remainder apportionment by sorting, point-in-triangle tests in `f64`, and
 //! every bad mesh's error.
 
+mod common;
+
+use rand::RngCore;
 use trisample::generators::radical_inverse::van_der_corput_base4;
-use trisample::generators::random::Pcg32;
 use trisample::generators::scramble::{cranley_patterson, owen_base4};
 use trisample::mesh::{self, Mesh, MeshError, MeshSample};
 use trisample::{Error, basu_owen};
@@ -11,7 +13,7 @@ use trisample::{Error, basu_owen};
 /// A deliberately uneven closed-ish mesh: a fan of triangles of very different sizes
 /// around the origin, lifted into 3-D, plus a degenerate triangle and a sliver.
 fn uneven() -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
-    let mut rng = Pcg32::new(7, 11);
+    let mut rng = common::rng(7);
     let mut pos = vec![[0.0f32, 0.0, 0.0]];
     let mut angle = 0.0f64;
     for _ in 0..24 {
@@ -96,7 +98,7 @@ fn every_triangle_gets_its_share_of_a_van_der_corput_block_within_one() {
     assert!((m.total_area() - total).abs() <= total * 1e-12);
     // pdf integrates to one over the surface.
     assert!((areas.iter().map(|a| a * m.pdf()).sum::<f64>() - 1.0).abs() < 1e-12);
-    let mut rng = Pcg32::new(3, 5);
+    let mut rng = common::rng(3);
     for k in [2u32, 4, 6, 8] {
         let n = 1u32 << (2 * k);
         for set in 0..4 {
@@ -226,9 +228,9 @@ fn fixed_point_positions_sample_exactly_like_the_float_ones_on_integers() {
     // Cross products of integers below 2^24 are exact in f64 too.
     assert_eq!(mi.table(), mf.table());
     assert_eq!(mi.total_area(), mf.total_area());
-    let mut rng = Pcg32::new(1, 2);
+    let mut rng = common::rng(1);
     for _ in 0..1000 {
-        let u = (u64::from(rng.next_u32()) << 32) | u64::from(rng.next_u32());
+        let u = rng.next_u64();
         let (a, b) = (mi.sample(u), mf.sample(u));
         assert_eq!((a.triangle, a.barycentric), (b.triangle, b.barycentric));
         for k in 0..3 {

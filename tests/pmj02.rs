@@ -136,10 +136,8 @@ fn nn_stats(points_for_seed: impl Fn(u32) -> Vec<[u32; 2]>, seeds: &[u32]) -> (f
 }
 
 fn random_points(seed: u32, count: usize) -> Vec<[u32; 2]> {
-    let mut rng = trisample::generators::random::Pcg32::from_seed(seed);
-    (0..count)
-        .map(|_| [rng.next_u32(), rng.next_u32()])
-        .collect()
+    let mut rng = common::rng(seed.into());
+    (0..count).map(|_| rand::Rng::random(&mut rng)).collect()
 }
 
 fn sobol_points(seed: u32, count: usize) -> Vec<[u32; 2]> {

@@ -2,11 +2,13 @@
 //! geodesic cells with f64 solid angles, the density integrating to one, round trips,
 //! the Basu–Owen cell structure, and stress on nearly degenerate triangles.
 
+mod common;
 mod mapping_common;
 
+use common::TestRng;
 use mapping_common::{Z_P001, chi_square_equal, chi_square_quantile, max_mean};
 use proptest::prelude::*;
-use trisample::generators::random::Pcg32;
+use rand::{Rng, RngCore};
 use trisample::spherical::{SphericalTriangle, SphericalTriangleError};
 
 type D3 = [f64; 3];
@@ -63,7 +65,7 @@ fn outside(t: &[D3; 3], w: D3) -> f64 {
     worst
 }
 
-fn random_unit(rng: &mut Pcg32) -> D3 {
+fn random_unit(rng: &mut TestRng) -> D3 {
     loop {
         let v = [0, 1, 2].map(|_| rng.next_u32() as f64 / 2f64.powi(31) - 1.0);
         let l = dot(v, v);
@@ -79,7 +81,7 @@ fn f(v: D3) -> [f32; 3] {
 
 /// Triangles of several kinds: generic, tiny (size `eps`), thin (a vertex near an
 /// edge), and nearly a hemisphere (vertices within `eps` of a great circle).
-fn triangle(rng: &mut Pcg32, kind: usize, eps: f64) -> [[f32; 3]; 3] {
+fn triangle(rng: &mut TestRng, kind: usize, eps: f64) -> [[f32; 3]; 3] {
     let a = random_unit(rng);
     let b = random_unit(rng);
     let c = random_unit(rng);
@@ -108,7 +110,7 @@ fn triangle(rng: &mut Pcg32, kind: usize, eps: f64) -> [[f32; 3]; 3] {
 }
 
 fn triangles() -> Vec<[[f32; 3]; 3]> {
-    let mut rng = Pcg32::from_seed(31);
+    let mut rng = common::rng(31);
     let mut v = Vec::new();
     for _ in 0..20 {
         v.push(triangle(&mut rng, 0, 0.0));
@@ -150,12 +152,12 @@ fn both_constructors(
 
 #[test]
 fn samples_are_unit_directions_inside_the_triangle() {
-    let mut rng = Pcg32::from_seed(32);
+    let mut rng = common::rng(32);
     let mut worst = (0.0f64, [[0.0f32; 3]; 3]);
     for (t, tri) in both_constructors(triangles()) {
         let td = unit_vertices(&tri);
         for _ in 0..5_000 {
-            let u = [rng.next_u32(), rng.next_u32()].map(|x| (x >> 8) as f32 / 16_777_216.0);
+            let u: [f32; 2] = rng.random();
             let w = tri.sample(u);
             assert!(w.iter().all(|x| x.is_finite()), "{t:?} {u:?}");
             let wd = d(w);
@@ -208,7 +210,7 @@ fn invert64(t: &[D3; 3], w: D3) -> [f64; 2] {
 fn forward_map_agrees_with_an_f64_inverse_of_arvo() {
     // Only triangles where Arvo's map (not the planar fallback) is used, and
     // directions not within 1e-3 of b (where c' is ill-conditioned in f64 too).
-    let mut rng = Pcg32::from_seed(33);
+    let mut rng = common::rng(33);
     // The f32 direction itself is only known to ~6e-8 rad: moving it that far across
     // a triangle of solid angle Ω changes u by up to ~π·6e-8/Ω, hence the tolerance.
     let (mut e0, mut e1) = (0.0f64, 0.0f64);
@@ -222,7 +224,7 @@ fn forward_map_agrees_with_an_f64_inverse_of_arvo() {
         let tol = 5e-4 + 2e-6 / omega + 1e-6 / (2.0 * std::f64::consts::PI - omega);
         let td = unit_vertices(&tri);
         for _ in 0..2_000 {
-            let u = [rng.next_u32(), rng.next_u32()].map(|x| (x >> 8) as f32 / 16_777_216.0);
+            let u: [f32; 2] = rng.random();
             if u[1] < 1e-3 {
                 continue;
             }
@@ -266,7 +268,7 @@ fn geodesic_cell(t: [D3; 3], w: D3, k: u32) -> Option<(usize, [D3; 3])> {
 fn uniform_in_solid_angle_over_geodesic_cells() {
     // Expected counts from the f64 solid angle of each geodesic cell; chi-square with
     // 4^k - 1 degrees of freedom below the p = 0.001 quantile.
-    let mut rng = Pcg32::from_seed(34);
+    let mut rng = common::rng(34);
     let mut tris = vec![
         [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
         [[1.0, 0.0, 0.02], [-0.5, 0.866, 0.02], [-0.5, -0.866, 0.02]], // Ω ≈ 2π - 0.21
@@ -284,7 +286,7 @@ fn uniform_in_solid_angle_over_geodesic_cells() {
             let mut counts = vec![0u64; cells];
             let mut areas = vec![0.0f64; cells];
             for _ in 0..n {
-                let u = [rng.next_u32(), rng.next_u32()].map(|x| (x >> 8) as f32 / 16_777_216.0);
+                let u: [f32; 2] = rng.random();
                 let (i, cell) = geodesic_cell(td, d(tri.sample(u)), k).unwrap();
                 counts[i] += 1;
                 areas[i] = area64(cell[0], cell[1], cell[2]);
@@ -310,7 +312,7 @@ fn density_integrates_to_one() {
     // Monte Carlo over a spherical cap around the triangle (uniform in the cap, whose
     // solid angle 2π(1 - cos r) is exact) estimating ∫ pdf dω over the triangle, found by
     // f64 sign tests; 200k points, tolerance 5 binomial standard errors + 0.1 %.
-    let mut rng = Pcg32::from_seed(35);
+    let mut rng = common::rng(35);
     let mut tris = triangles();
     tris.truncate(60); // generic, tiny, thin and near-hemisphere kinds down to 1e-3
     let mut worst = 0.0f64;
@@ -454,11 +456,11 @@ fn round_trip_within_tolerance() {
     // triangle; in sample space the error is the direction error over the triangle's
     // size (see forward_map_agrees_with_an_f64_inverse_of_arvo), so it is bounded for
     // triangles of solid angle in [0.1, 6].
-    let mut rng = Pcg32::from_seed(36);
+    let mut rng = common::rng(36);
     for (t, tri) in both_constructors(triangles()) {
         let td = unit_vertices(&tri);
         for _ in 0..2_000 {
-            let u = [rng.next_u32(), rng.next_u32()].map(|x| (x >> 8) as f32 / 16_777_216.0);
+            let u: [f32; 2] = rng.random();
             let w = tri.sample(u);
             let back = tri.sample(tri.invert(w));
             let e = dot(sub(d(back), d(w)), sub(d(back), d(w))).sqrt();
@@ -514,7 +516,7 @@ fn basu_owen_sampler_puts_one_point_per_equal_area_cell() {
 fn arvo_samples_are_uniform_over_the_spherical_basu_owen_cells() {
     // The images of the 4^k Basu–Owen cells have equal solid angle: uniform Arvo samples
     // must fill them evenly (chi-square, p = 0.001, k = 3..6).
-    let mut rng = Pcg32::from_seed(37);
+    let mut rng = common::rng(37);
     for t in [
         [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
         triangle(&mut rng, 0, 0.0),
@@ -524,7 +526,7 @@ fn arvo_samples_are_uniform_over_the_spherical_basu_owen_cells() {
             let cells = 1usize << (2 * k);
             let mut counts = vec![0u64; cells];
             for _ in 0..64 * cells {
-                let u = [rng.next_u32(), rng.next_u32()].map(|x| (x >> 8) as f32 / 16_777_216.0);
+                let u: [f32; 2] = rng.random();
                 counts[(tri.invert_basu_owen(tri.sample(u)) >> (32 - 2 * k)) as usize] += 1;
             }
             let chi2 = chi_square_equal(&counts);
@@ -539,7 +541,7 @@ fn arvo_samples_are_uniform_over_the_spherical_basu_owen_cells() {
 #[test]
 #[ignore = "report: prints measured errors"]
 fn report_round_trip_errors() {
-    let mut rng = Pcg32::from_seed(38);
+    let mut rng = common::rng(38);
     let classes = [
         "planar fallback (sides < 1e-3)",
         "Arvo, < 0.1 sr",
@@ -566,7 +568,7 @@ fn report_round_trip_errors() {
             3
         };
         for _ in 0..20_000 {
-            let u = [rng.next_u32(), rng.next_u32()].map(|x| (x >> 8) as f32 / 16_777_216.0);
+            let u: [f32; 2] = rng.random();
             let w = tri.sample(u);
             let v = tri.invert(w);
             let w2 = tri.sample(v);
@@ -623,7 +625,8 @@ fn report_round_trip_errors() {
 #[test]
 fn slices_are_the_scalar_map() {
     let tri = SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.3, 0.2, 1.0]]).unwrap();
-    let us: Vec<u32> = (0..100u32).map(|i| i.wrapping_mul(0x9e37_79b9)).collect();
+    let mut rng = common::rng(39);
+    let us: Vec<u32> = (0..100).map(|_| rng.random()).collect();
     let mut out = vec![[0.0f32; 3]; us.len()];
     tri.sample_basu_owen_slice(&us, &mut out).unwrap();
     assert!(
@@ -691,7 +694,7 @@ fn fuzz_findings_are_inside_the_stated_bound_on_a_fine_grid() {
 /// and 9,216 Basu–Owen samples inside the stated bound.
 #[test]
 fn ill_conditioned_triangles_are_inside_the_stated_bound() {
-    let mut rng = Pcg32::from_seed(16);
+    let mut rng = common::rng(16);
     let (mut worst, mut hemisphere_fallbacks) = (0.0f64, 0);
     for k in 1..=24 {
         let eps = 10f64.powf(-(k as f64) / 2.0);
@@ -747,7 +750,7 @@ fn ill_conditioned_triangles_are_inside_the_stated_bound() {
 /// as `2^-50/(2π - Ω)²`, the bound asserted here and stated in the module docs.
 #[test]
 fn inverse_near_a_hemisphere_matches_an_f64_inverse() {
-    let mut rng = Pcg32::from_seed(13);
+    let mut rng = common::rng(13);
     for k in 1..=14 {
         let eps = 10f64.powf(-(k as f64) / 2.0);
         let (mut worst, mut deficit) = (0.0f64, 0.0);

@@ -1,6 +1,7 @@
 //! The traditional square-root mapping against exact integer arithmetic and f64
 //! formulas: rounding, exact sum, round-trip bounds, uniformity, f32 agreement.
 
+mod common;
 mod mapping_common;
 
 use mapping_common::{assert_uniform_over_cells, max_mean, sample_pairs};

@@ -1,11 +1,12 @@
 //! Points of real triangles against exact rational references (i128 floor division)
 //! and f64, including extreme and degenerate triangles.
 
+mod common;
 mod mapping_common;
 
 use mapping_common::sample_pairs;
 use proptest::prelude::*;
-use trisample::generators::random::Pcg32;
+use rand::RngCore;
 use trisample::{Barycentric, LengthError, basu_owen, low_distortion, vertices};
 
 /// The documented rounding written plainly: the exact coordinate `x = num / 2^32`,
@@ -77,7 +78,7 @@ proptest! {
 
 #[test]
 fn degenerate_triangles_give_points_of_the_collapsed_set() {
-    let mut rng = Pcg32::from_seed(21);
+    let mut rng = common::rng(21);
     for u in sample_pairs(22, 20_000) {
         let b = low_distortion::sample(u);
         let p = [

@@ -3,6 +3,10 @@
 //! triangle with the mapping's weights, round trips through the inverse, and the
 //! documented answers for degenerate and non-finite input.
 
+mod common;
+
+use common::TestRng;
+use rand::{Rng, RngCore};
 use trisample::triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, Mapping, SquareRoot};
 use trisample::{Barycentric, Error, FixedTriangle, Triangle, TriangleError, basu_owen, vertices};
 
@@ -23,28 +27,17 @@ fn area_cross(v: [[f32; 3]; 3]) -> f64 {
     0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
 }
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u32 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 32) as u32
-    }
-    fn coord(&mut self) -> f32 {
-        (self.next() as f32 / 4_294_967_296.0 - 0.5) * 20.0
-    }
-    fn triangle(&mut self) -> [[f32; 3]; 3] {
-        [0, 1, 2].map(|_| [self.coord(), self.coord(), self.coord()])
-    }
+/// A triangle with coordinates uniform in `[-10, 10)`.
+fn random_triangle(rng: &mut TestRng) -> [[f32; 3]; 3] {
+    let mut coord = || (rng.random::<f32>() - 0.5) * 20.0;
+    [0, 1, 2].map(|_| [coord(), coord(), coord()])
 }
 
 #[test]
 fn area_and_pdf_match_the_cross_product() {
-    let mut rng = Rng(1);
+    let mut rng = common::rng(1);
     for _ in 0..1000 {
-        let v = rng.triangle();
+        let v = random_triangle(&mut rng);
         let t = Triangle::new(v).unwrap();
         let want = area_cross(v);
         assert!((f64::from(t.area()) - want).abs() <= 1e-6 * want, "{v:?}");
@@ -78,14 +71,14 @@ fn points_carry_the_mapping_weights_and_invert_back() {
             .fold(0.0f32, f32::max);
         assert!(d <= 1e-5, "{u:?} -> {p:?} -> {back:?} -> {again:?}");
     }
-    let mut rng = Rng(2);
+    let mut rng = common::rng(2);
     for _ in 0..200 {
-        let t = Triangle::new(rng.triangle()).unwrap();
+        let t = Triangle::new(random_triangle(&mut rng)).unwrap();
         if t.area() < 1.0 {
             continue;
         }
         for _ in 0..50 {
-            let (a, b) = (rng.next(), rng.next());
+            let (a, b) = (rng.next_u32(), rng.next_u32());
             check::<BasuOwen>(&t, a);
             check::<BasuOwen64>(&t, u64::from(a) << 32 | u64::from(b));
             check::<SquareRoot>(&t, [a, b]);
@@ -99,10 +92,10 @@ fn points_carry_the_mapping_weights_and_invert_back() {
 #[test]
 fn basu_owen_round_trips_exactly_in_world_space() {
     let t = Triangle::new([[1.0, 2.0, 3.0], [9.0, 2.5, 3.0], [2.0, 8.0, -1.0]]).unwrap();
-    let mut rng = Rng(3);
+    let mut rng = common::rng(3);
     for _ in 0..20_000 {
         // Level-8 cells (the top 16 bits): the point is the cell's centroid.
-        let u = rng.next() & 0xffff_0000 | 0x5555;
+        let u = rng.next_u32() & 0xffff_0000 | 0x5555;
         assert_eq!(t.invert::<BasuOwen>(t.sample::<BasuOwen>(u)) >> 16, u >> 16);
     }
 }
@@ -171,9 +164,9 @@ fn fixed_triangles_are_the_exact_vertices_point() {
         [7, 7, 1 << 23],
     ];
     let t = FixedTriangle::new(v);
-    let mut rng = Rng(4);
+    let mut rng = common::rng(4);
     for _ in 0..10_000 {
-        let u = rng.next();
+        let u = rng.next_u32();
         assert_eq!(
             t.sample::<BasuOwen>(u),
             vertices::point(basu_owen::sample(u), &v)
@@ -197,9 +190,8 @@ fn fixed_triangles_are_the_exact_vertices_point() {
 
 #[test]
 fn the_slice_adapter_is_the_scalar_map_or_a_length_mismatch() {
-    let u: Vec<[u32; 2]> = (0..64u32)
-        .map(|i| [i.wrapping_mul(0x9e37_79b9), i << 26])
-        .collect();
+    let mut rng = common::rng(7);
+    let u: Vec<[u32; 2]> = (0..64).map(|_| rng.random()).collect();
     let mut out = vec![Barycentric::CENTROID; 64];
     <LowDistortion as trisample::Mapping>::sample_slice(&u, &mut out).unwrap();
     for (x, p) in u.iter().zip(&out) {
@@ -221,9 +213,9 @@ fn the_slice_adapter_is_the_scalar_map_or_a_length_mismatch() {
 
 #[test]
 fn barycentric_float_conversions() {
-    let mut rng = Rng(5);
+    let mut rng = common::rng(5);
     for _ in 0..100_000 {
-        let b = basu_owen::sample(rng.next());
+        let b = basu_owen::sample(rng.next_u32());
         let [r0, r1, r2] = b.to_bits();
         let f = b.to_f64();
         // Exact: r / 2^32.
@@ -232,7 +224,10 @@ fn barycentric_float_conversions() {
         // from_f64 of an exact value is the value.
         assert_eq!(Barycentric::from_f64(f[0], f[1]), b);
         // The old trisample::Barycentric::from_f32 is the same function.
-        let (x, y) = (f32::from_bits(rng.next()), f32::from_bits(rng.next()));
+        let (x, y) = (
+            f32::from_bits(rng.next_u32()),
+            f32::from_bits(rng.next_u32()),
+        );
         assert_eq!(
             Barycentric::from_f32(x, y),
             trisample::Barycentric::from_f32(x, y)
@@ -287,8 +282,8 @@ fn fixed_triangles_sample_every_mapping_and_find_barycentrics() {
 
 #[test]
 fn slice_forms_are_the_scalar_forms_element_by_element() {
-    let mut rng = rand_pcg::Pcg64::new(0xcafe_f00d_d15e_a5e5, 0xa02b_dbf7_bb3c_0a7a);
-    let mut word = move || rand::Rng::random::<u32>(&mut rng);
+    let mut rng = common::rng(6);
+    let mut word = move || rng.next_u32();
     let t = Triangle::new([[0.5, -2.0, 1.0], [3.0, 0.25, -1.5], [-1.0, 1.0, 4.0]]).unwrap();
     let ft = FixedTriangle::new([[0, 0, 7], [1 << 20, -3, 5], [-(1 << 19), 1 << 21, 0]]);
     let u: Vec<u32> = (0..257).map(|_| word()).collect();

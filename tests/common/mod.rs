@@ -1,12 +1,19 @@
-//! Shared test references. Nothing here calls the library's mapping code: these are
-//! independent ports of the seed document's definitions, in exact integer arithmetic.
+//! Shared test helpers: the tests' one random source, and references that never call
+//! the library's mapping code (independent ports of the seed document's definitions,
+//! in exact integer arithmetic).
 #![allow(dead_code)]
 
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
-/// A deterministic random source for tests (seeded, so failures reproduce).
-pub fn rng(seed: u64) -> Pcg64 {
+/// The tests' one random source for their inputs: PCG-64 (`rand_pcg`), independent of
+/// the crate under test (whose own `Pcg32` appears in the tests only as an API under
+/// test). Draw from it with `rand::Rng` (`random::<u32>()`, `random::<f32>()`: 24 bits
+/// in `[0, 1)`, `random_range`) or `rand::RngCore` (`next_u32`, `next_u64`).
+pub type TestRng = Pcg64;
+
+/// The random source with a fixed seed, so that a failure reproduces.
+pub fn rng(seed: u64) -> TestRng {
     Pcg64::seed_from_u64(seed)
 }
 

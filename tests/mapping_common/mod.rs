@@ -1,10 +1,12 @@
 //! Shared helpers for the mapping tests: the chi-square uniformity test over the
 //! Basu–Owen cells and a seeded random source. Nothing here calls the mapping under
 //! test; the cell of a point is found with `basu_owen::invert`, itself checked
-//! exhaustively against the seed's loop in `basu_owen_exhaustive.rs`.
+//! exhaustively against the seed's loop in `basu_owen_exhaustive.rs`. The random source
+//! is `common`'s, which every test that includes this module includes too.
 #![allow(dead_code)]
 
-use trisample::generators::random::Pcg32;
+use crate::common;
+use rand::Rng;
 use trisample::{Barycentric, basu_owen};
 
 /// The standard normal quantile for an upper tail of `10^-3`.
@@ -39,16 +41,16 @@ pub fn cell_counts(k: u32, points: impl Iterator<Item = Barycentric>) -> Vec<u64
     counts
 }
 
-/// Chi-square check of `map` fed with independent PCG32 pairs: for `k = 3..=6`, `64`
+/// Chi-square check of `map` fed with independent random pairs: for `k = 3..=6`, `64`
 /// expected points per cell, statistic below the `p = 10^-3` quantile. Returns the
 /// statistics for the report.
-pub fn assert_uniform_over_cells(seed: u32, map: impl Fn([u32; 2]) -> Barycentric) -> Vec<f64> {
-    let mut rng = Pcg32::from_seed(seed);
+pub fn assert_uniform_over_cells(seed: u64, map: impl Fn([u32; 2]) -> Barycentric) -> Vec<f64> {
+    let mut rng = common::rng(seed);
     let mut stats = Vec::new();
     for k in 3..=6u32 {
         let cells = 1usize << (2 * k);
         let n = 64 * cells;
-        let counts = cell_counts(k, (0..n).map(|_| map([rng.next_u32(), rng.next_u32()])));
+        let counts = cell_counts(k, (0..n).map(|_| map(rng.random())));
         let chi2 = chi_square_equal(&counts);
         let limit = chi_square_quantile((cells - 1) as f64, Z_P001);
         assert!(
@@ -61,14 +63,14 @@ pub fn assert_uniform_over_cells(seed: u32, map: impl Fn([u32; 2]) -> Barycentri
 }
 
 /// Seeded `u32` pairs with the edges of the square mixed in.
-pub fn sample_pairs(seed: u32, n: usize) -> Vec<[u32; 2]> {
-    let mut rng = Pcg32::from_seed(seed);
+pub fn sample_pairs(seed: u64, n: usize) -> Vec<[u32; 2]> {
+    let mut rng = common::rng(seed);
     let edges = [0, 1, 2, 0x7FFF_FFFF, 0x8000_0000, u32::MAX - 1, u32::MAX];
     let mut v: Vec<[u32; 2]> = edges
         .iter()
         .flat_map(|&a| edges.iter().map(move |&b| [a, b]))
         .collect();
-    v.extend((0..n).map(|_| [rng.next_u32(), rng.next_u32()]));
+    v.extend((0..n).map(|_| rng.random::<[u32; 2]>()));
     v
 }
 
