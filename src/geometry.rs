@@ -6,7 +6,7 @@
 //! Everything is built on the 2×2 minors `m_ij = e0_i·e1_j − e0_j·e1_i` of the edges
 //! `e0 = A − C`, `e1 = B − C` (the components of the cross product in 3-D), never on the
 //! Gram form `|e0|²·|e1|² − (e0·e1)²`, whose subtraction cancels for thin triangles
-//! (the defect of issue 20: `[[1, 0, 0], [1, 1e-9, 0], [0, 0, 0]]` had area 0). By
+//! (`[[1, 0, 0], [1, 1e-9, 0], [0, 0, 0]]` would have area 0). By
 //! Lagrange's identity `|e0|²·|e1|² − (e0·e1)² = Σ_{i<j} m_ij²`, and by Cauchy–Binet the
 //! least-squares barycentrics are ratios of sums of products of minors.
 //!

@@ -1,6 +1,6 @@
 //! Triangle lights as pbrt-v4 samples them: the solid-angle gates, the bilinear warp by
 //! the receiver's cosines, Arvo's spherical triangle, and the same with Basu–Owen's
-//! points in place of the 2-D sample (issue 23).
+//! points in place of the 2-D sample.
 //!
 //! | item | what |
 //! |---|---|

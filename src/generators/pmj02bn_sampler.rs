@@ -7,7 +7,7 @@
 //! pixel, moved by a per-pixel Cranley–Patterson shift. The shift keeps each pixel's
 //! points well spread on the torus, but it breaks their stratification against an
 //! integrand that is not periodic (a mapped triangle), so the error falls more slowly
-//! than with a fresh net (see `docs/report.md`, "The seed's conditions").
+//! than with a fresh net (measured in `docs/report.md`).
 //!
 //! - **Tables:** the caller owns them (the library never allocates): `sets` sequences
 //!   of `set_len` points, one after the other, filled by [`Pmj02BnSampler::tables_into`]
@@ -19,8 +19,8 @@
 //! - **1-D samples** are pbrt's `(perm(i) + δ) / spp`: one sample per stratum, all at
 //!   the blue-noise offset `δ` of dimension `d` inside their stratum, in an order
 //!   permuted per pixel and dimension. For `spp = 4^k` the set is exactly base-4 van
-//!   der Corput with a Cranley–Patterson rotation by `δ / spp`, the seed's input to
-//!   [`basu_owen`](crate::basu_owen).
+//!   der Corput with a Cranley–Patterson rotation by `δ / spp`, the input Pharr's note
+//!   feeds [`basu_owen`](crate::basu_owen).
 //!
 //! Both forms are iterators, so [`Generator::fill`](super::Generator::fill) and
 //! [`collect_heapless`](super::Generator::collect_heapless) apply.

@@ -197,7 +197,7 @@ mod tests {
                 q(&[3, 1])
             ]
         );
-        // The seed's list, 0.0, 0.2, 0.1, 0.3, 0.02, ... (base 4), is the bit reversal.
+        // Pharr's note's list, 0.0, 0.2, 0.1, 0.3, 0.02, ... (base 4), is the bit reversal.
         let base2: Vec<u32> = (0..8).map(van_der_corput_base2).collect();
         assert_eq!(
             base2,

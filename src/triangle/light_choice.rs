@@ -4,36 +4,33 @@
 //! Basu–Owen's points (base-4 van der Corput with a Cranley–Patterson rotation) leave
 //! the error `∇L·(q − c)/N` of the integrand's linear part `L` uncancelled, so their
 //! variance is about `Var(L)/N²`; they lose where the integrand is close to linear over
-//! the light and win where its curvature dominates. The report's map (an unoccluded
-//! receiver under an equilateral light, `docs/report.md`, "Where Basu–Owen wins")
-//! measured:
+//! the light and win where its curvature dominates.
 //!
-//! - against a **fresh randomized 2-D net per pixel**, Basu–Owen won 18 of the 24 cells
-//!   with a receiver under a wide, close light, `R/h ≥ 1` and `d/R ≤ 0.5` (`R` the
-//!   light's circumradius, `h` the receiver's distance to the light's plane, `d` its
-//!   offset along the plane from the light's centroid; ratios 0.54x to 191x), and lost
-//!   all 74 others (0.05x to 0.83x). A light cut by the receiver's tangent plane (part
-//!   of it below the horizon, as for the box faces in the report) gives a kinked
-//!   integrand, which is also Basu–Owen's case (it won the box by 1.1x to 1.6x at 4
-//!   and 16 spp with the large light);
+//! The rule, for a receiver at distance `h` from the light's plane and offset `d`
+//! along it from the light's centroid (`R` the light's circumradius):
+//!
+//! - against a **fresh randomized 2-D net per pixel**
+//!   ([`TwoDimensionalSamples::FreshNets`]): [`Choice::BasuOwen`] when the light is wide
+//!   and close, `R/h ≥ 1` and `d/R ≤ 0.5`, or when the receiver's tangent plane cuts the
+//!   light (a kinked integrand); [`Choice::SquareRoot`] otherwise;
 //! - against **pbrt-v4's shared, per-pixel shifted pmj02bn sequences**
-//!   ([`Pmj02BnSampler`](crate::generators::pmj02bn_sampler::Pmj02BnSampler)),
-//!   Basu–Owen won all 98 cells of the map (1.1x to 228x), so the rule always picks it.
+//!   ([`TwoDimensionalSamples::PbrtStyle`], as
+//!   [`Pmj02BnSampler`](crate::generators::pmj02bn_sampler::Pmj02BnSampler) draws them):
+//!   always [`Choice::BasuOwen`].
 //!
-//! The rule sees only the unoccluded geometry: in the report's scene, against fresh
-//! nets, it beats both pure methods at 16 spp with the large light, falls up to 12%
-//! behind plain Basu–Owen at 4 spp and ties both within noise at 64 and 256 spp,
-//! because Basu–Owen also wins the penumbra, which the rule cannot see.
+//! The thresholds come from a measured map of one scene (an unoccluded receiver under an
+//! equilateral light), not from a law; the rule sees only the unoccluded geometry, not
+//! penumbrae. The map, the scene and the ratios are in `docs/report.md`.
+//!
 //! **Keep one choice per pixel and light** (e.g. from the first camera sample's shading
 //! point): switching inside a pixel splits both stratified sets.
 //!
-//! The rule costs two square roots and about thirty multiplications in `f64`.
+//! The rule costs two square roots and a few dozen `f64` operations.
 //!
 //! **Inputs:** a non-finite point or normal, or a degenerate light, gives
-//! [`Choice::SquareRoot`] for fresh nets (the traditional map is never worse than
-//! about 20x, and cannot be misled by a NaN), and [`Choice::BasuOwen`] for the
-//! pbrt-style source as always. The normal need not be unit length; a zero normal
-//! sees no horizon cut.
+//! [`Choice::SquareRoot`] for fresh nets (the traditional map, which a NaN cannot
+//! mislead), and [`Choice::BasuOwen`] for the pbrt-style source as always. The normal
+//! need not be unit length; a zero normal sees no horizon cut.
 //!
 //! ```
 //! use trisample::Triangle;
@@ -104,7 +101,7 @@ impl LightGeometry {
         // The documented contract: a non-finite point or normal, or a degenerate light,
         // has no geometry to judge (NaN ratios, no cut), so the rule falls back to the
         // square-root map for fresh nets. Checked first: `f64::min`/`max` below skip NaN,
-        // which once let a NaN normal through (issue 20, defect 4).
+        // which once let a NaN normal through.
         let finite = point.iter().chain(&normal).all(|x| x.is_finite());
         if !finite || light.is_degenerate() {
             return Self {

@@ -1,5 +1,5 @@
-//! The traditional square-root mapping (pbrt-v3 `UniformSampleTriangle`, the seed's
-//! baseline): `b0 = 1 - √u0`, `b1 = u1·√u0`, `b2 = (1 - u1)·√u0`.
+//! The traditional square-root mapping (pbrt-v3 `UniformSampleTriangle`, the
+//! baseline of Pharr's note): `b0 = 1 - √u0`, `b1 = u1·√u0`, `b2 = (1 - u1)·√u0`.
 //!
 //! `√u0` picks the distance from vertex `A` (the triangle's area grows as its square) and
 //! `u1` the position across; the density is uniform, `2` with respect to area on the

@@ -3,7 +3,7 @@
 //! Both directions go through the exact integer mapping; the floats are only the
 //! interface. Each output coordinate is the correctly rounded `f32` of the *exact*
 //! rational centroid (not of its 0.32 approximation), so the façade is at least as
-//! accurate as the seed's float loop on every input.
+//! accurate as the float loop of Pharr's reference code on every input.
 
 use super::{invert, invert_64, sample, sample_64};
 use crate::barycentric::Barycentric;
@@ -14,7 +14,7 @@ use crate::sample_format::{sample_from_f32, sample_from_f64, sample_to_f32};
 /// `u` is first converted by [`sample_from_f32`]: exact for `u` in `[0, 1)`; NaN,
 /// `-0.0`, negative values and `-∞` give sample 0; values `≥ 1` and `+∞` give the last
 /// sample `u32::MAX` (the limit as `u → 1⁻`, so `1.0` does not wrap to the first cell as
-/// the seed's `uint32_t(u * 2^32)` conversion may). Every coordinate is the correctly
+/// the reference code's `uint32_t(u * 2^32)` conversion may). Every coordinate is the correctly
 /// rounded `f32` of the exact centroid, positive and below one; their `f32` sum is within
 /// a few units in the last place of one (the exact sum is one in the fixed-point
 /// [`sample`]).

@@ -4,7 +4,7 @@
 //!
 //! Write the current sub-triangle as `A = C + (s, 0)`, `B = C + (0, s)` in `(b0, b1)`
 //! coordinates, with corner `C = (x, y)` and a *signed* side `s`: the start is
-//! `C = (0, 0)`, `s = 1`. The seed's four rules then read
+//! `C = (0, 0)`, `s = 1`. The reference loop's four rules (Pharr's note) then read
 //!
 //! | digit | bits | new corner `C'`        | new side `s'` |
 //! |-------|------|------------------------|---------------|
@@ -68,7 +68,7 @@ macro_rules! forward_map {
             // meets flip's top bit, which is 0, and h << 1 is 0 below HALF + 1; and
             // TWO_THIRDS & scan is 2·THIRD exactly when the cell is inverted, turning
             // +THIRD into -THIRD. So one mask-and-subtract does both (checked against the
-            // seed's loop on 10^7 inputs, tests/basu_owen_reference.rs, and by the round
+            // reference loop on 10^7 inputs, tests/basu_owen_reference.rs, and by the round
             // trip with the independent inverse on all 2^32, tests/basu_owen_exhaustive.rs).
             const TWO_THIRDS: $word = 2 * $third;
             let b0 = h.wrapping_add($third).wrapping_sub(((h << 1) | TWO_THIRDS) & scan);

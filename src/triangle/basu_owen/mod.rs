@@ -18,8 +18,8 @@
 //! | [`sample_f32_slice`] | `f32` slice | [`sample_f32`], blocked |
 //! | [`sample_slice_soa`] | `u32` slice → three `u32` slices | `BasuOwen::sample_slice` as structure of arrays |
 //!
-//! [`BasuOwen`]: crate::triangle::mapping::BasuOwen
-//! [`BasuOwen64`]: crate::triangle::mapping::BasuOwen64
+//! [`BasuOwen`]: crate::BasuOwen
+//! [`BasuOwen64`]: crate::BasuOwen64
 //! [`Mapping`]: crate::Mapping
 //!
 //! The closed forms are derived in the `forward` and `inverse` source files: in the
@@ -30,10 +30,11 @@
 //! Feed it base-4 van der Corput points (or a base-4 scramble of them): then `4^k`
 //! consecutive samples put exactly one point in each level-`k` cell.
 //!
-//! **When it pays:** under the seed's conditions (pbrt-v4-style shifted shared pmj02bn,
-//! 16 spp, MIS) it has 1.73 ± 0.05× less MSE than the square-root map in the report's
-//! scene, and 0.95 ± 0.01× against a fresh pmj02bn net per pixel;
-//! [`light_choice`](crate::light_choice) decides per shading point (`docs/report.md`).
+//! **When it pays:** it lowers the error of an estimate only where the integrand varies
+//! smoothly across the triangle at the scale of its cells and the samples are base-4
+//! stratified; against a fresh 2-D net per pixel it may not.
+//! [`light_choice`](crate::light_choice) decides per shading point; the measurements are
+//! in `docs/report.md`.
 //!
 //! # Example
 //!
@@ -73,7 +74,7 @@ pub const fn pdf(_b: Barycentric) -> f32 {
     super::UNIFORM_DENSITY
 }
 
-/// [`sample`] over a slice, for [`BasuOwen::sample_slice`](crate::triangle::mapping::BasuOwen):
+/// [`sample`] over a slice, for [`BasuOwen::sample_slice`](crate::BasuOwen):
 /// bit-identical to `sample` element by element, but computed in blocks with the unzip
 /// and the scan in 16-bit lanes (twice the lanes per vector register; the derivation is
 /// in the `forward` source file), which is faster than the element-wise loop where the
@@ -89,7 +90,7 @@ pub(crate) fn sample_blocked(samples: &[u32], out: &mut [Barycentric]) -> Result
 /// fixed-point `b0`, `b1`, `b2`.
 ///
 /// The same blocked computation as
-/// [`BasuOwen::sample_slice`](crate::triangle::mapping::Mapping::sample_slice) without interleaving the three
+/// [`BasuOwen::sample_slice`](crate::Mapping::sample_slice) without interleaving the three
 /// coordinates into [`Barycentric`]s, which is the costliest part of that loop with
 /// vector instructions (checked equal to `sample` on every `u32`). For renderers that
 /// keep coordinates in separate arrays.
