@@ -6,6 +6,7 @@
 //! A `LengthError`'s fields are checked as the table gives them (`error length needed N
 //! given M`), and an erroring batch must leave its output as it was.
 
+use trisample::BasuOwen;
 use trisample::generators::pmj::{self, PmjError, Variant};
 use trisample::generators::radical_inverse::VanDerCorput4;
 use trisample::generators::sobol::Sobol02;
@@ -13,7 +14,6 @@ use trisample::generators::{GeneratorError, Sequence};
 use trisample::light_choice::{Choice, LightGeometry, TwoDimensionalSamples};
 use trisample::light_sampling::{Strategy, TriangleLightSampler, bilinear_pdf};
 use trisample::spherical::{SphericalTriangle, SphericalTriangleError};
-use trisample::triangle::mapping::BasuOwen;
 use trisample::{Barycentric, FixedTriangle, Triangle, TriangleError, basu_owen};
 
 /// What a call gave, in the table's terms.

@@ -11,7 +11,7 @@ mod invariants;
 use invariants::area::{check_f32, check_i32, scaled, twice_area_squared};
 use num_bigint::BigInt;
 use rand::Rng;
-use trisample::triangle::mapping::BasuOwen;
+use trisample::BasuOwen;
 use trisample::{FixedTriangle, Triangle};
 
 #[test]

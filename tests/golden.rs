@@ -581,7 +581,7 @@ fn check_fast_against_precise(
             // path's map of the same 24-bit square point. The square point comes from
             // `basu_owen::sample` and `low_distortion::invert`, whose golden lines are
             // checked above against the seed loop and Heitz's fold.
-            use trisample::triangle::{basu_owen, low_distortion};
+            use trisample::{basu_owen, low_distortion};
             let v: [[f32; 3]; 3] =
                 std::array::from_fn(|k| std::array::from_fn(|i| f32::from_bits(input[3 * k + i])));
             let square = low_distortion::invert(basu_owen::sample(input[9]));

@@ -7,8 +7,8 @@ mod common;
 
 use common::TestRng;
 use rand::{Rng, RngCore};
-use trisample::triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, Mapping, SquareRoot};
 use trisample::{Barycentric, Error, FixedTriangle, Triangle, TriangleError, basu_owen, vertices};
+use trisample::{BasuOwen, BasuOwen64, LowDistortion, Mapping, SquareRoot};
 
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [
@@ -56,7 +56,7 @@ fn points_carry_the_mapping_weights_and_invert_back() {
         M::Sample: PartialEq + core::fmt::Debug,
     {
         let p = t.sample::<M>(u);
-        let w = trisample::triangle::mapping::Point::to_f64(M::sample(u));
+        let w = trisample::Point::to_f64(M::sample(u));
         let v = t.vertices().map(|x| x.map(f64::from));
         for i in 0..3 {
             let exact = w[0] * v[0][i] + w[1] * v[1][i] + w[2] * v[2][i];
@@ -244,7 +244,7 @@ fn barycentric_float_conversions() {
 #[test]
 fn fixed_triangles_sample_every_mapping_and_find_barycentrics() {
     use trisample::Barycentric64;
-    use trisample::triangle::mapping::Point;
+    use trisample::Point;
     let v = [
         [1 << 20, 0, -(1 << 19)],
         [0, 3 << 20, 7],

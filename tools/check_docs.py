@@ -19,6 +19,20 @@ files and items that are gone):
   history that names them between the lines `<!-- check_docs: history -->` and
   `<!-- check_docs: end -->` (files named there must still exist).
 
+- **docs.rs item links** (every page above, and the rustdoc): no hard-coded
+  `docs.rs/trisample/<version>/...` link; the crate doc links items with intra-doc
+  links, which rustdoc checks (`-D warnings`) and keeps right across versions.
+
+And the rustdoc, every `//!` and `///` line under src/ (docs.rs and crates.io have no
+repository beside the crate, so a relative link there resolves nowhere):
+
+- **no relative links**: a link target is a URL, an `#anchor` or an intra-doc path
+  (`crate::mesh::Mesh`, `Self::new`, `mod@bits`), never a file (`docs/report.md`,
+  `../README.md`, `tests/...`); name repository files in backticks instead;
+- **the crate doc is written in src/lib.rs**, not included from a file (the README's
+  relative links broke on docs.rs when it was), and the repository paths it names in
+  backticks exist, as on the pages above.
+
 Prints every problem as `file:line: ...` and exits with 1 if there is any.
 Usage: python3 tools/check_docs.py  (stdlib only; run from anywhere)
 """
@@ -62,7 +76,24 @@ OLD_NAMES = [
     (r"\bSequence::first\b", "`Sequence::first` (now `iter_from(0).collect_heapless`)"),
     (r"\bCapacityExceeded\b", "`CapacityExceeded` (now `GeneratorError::Length`)"),
     (r"\bBufferTooSmall\b", "`BufferTooSmall` (now `MeshError::Length`)"),
+    (r"\btrisample::triangle::", "`trisample::triangle::` (the root re-exports are the only path)"),
+    (r"\btriangle::(mapping|world)::", "`triangle::mapping::` / `triangle::world::` (now the root)"),
+    (r"\b(sample_pbrt_v4|sample_pbrt_v4_basu_owen|pdf_pbrt_v4)\b",
+     "the free pbrt-v4 light functions (now `TriangleLightSampler::new(..)` and its methods)"),
+    (r"\blight_choice::choose\b", "`light_choice::choose` (now `LightGeometry::choose`)"),
+    (r"\bspherical::solid_angle\(", "`spherical::solid_angle(a, b, c)` (now `SphericalTriangle::solid_angle`)"),
+    (r"\bradical_inverse::invert_van_der_corput_base[24]\b",
+     "`invert_van_der_corput_base2/4` (each `van_der_corput_base*` is its own inverse)"),
+    (r"\bMapping::NAME\b", "`Mapping::NAME` (removed)"),
 ]
+
+# A hard-coded docs.rs link to one of the crate's pages (the bare crate URL is fine).
+DOCS_RS_ITEM = re.compile(r"docs\.rs/trisample/\S")
+# An intra-doc link target: a Rust path, optionally with a disambiguator (`fn@`), `()`
+# or `!`, and an anchor.
+INTRA_DOC = re.compile(
+    r"^(?:[a-z]+@)?[A-Za-z_][A-Za-z0-9_]*(?:::[A-Za-z_][A-Za-z0-9_]*)*(?:\(\)|!)?(?:#[\w.-]+)?$")
+RUSTDOC = re.compile(r"^\s*//[/!](?!/)\s?(.*)$")
 
 # A markdown link target: `](target)` or `](<target>)`, and reference definitions.
 LINK = re.compile(r"\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
@@ -134,6 +165,9 @@ def check():
                 history = True
             elif "<!-- check_docs: end -->" in line:
                 history = False
+            if DOCS_RS_ITEM.search(line):
+                problems.append(f"{where}: a hard-coded docs.rs link (link items from the "
+                                "crate doc with intra-doc links)")
             if old_names and not history:
                 for pattern, what in OLD_NAMES:
                     if re.search(pattern, line):
@@ -164,24 +198,74 @@ def check():
             # Repository paths in code (inline spans, or the whole line in a fence).
             spans = [line] if fenced else [m.group(2) for m in INLINE_CODE.finditer(line)]
             for span in spans:
-                for raw in PATH.findall(span):
-                    raw = clean(raw)
-                    if skipped(raw) or raw.rstrip("/") in PREFIXES:
-                        continue
-                    for path in expand(raw):
-                        if not skipped(path) and not exists(path):
-                            problems.append(f"{where}: names a missing file: {path}")
+                for path in code_paths(span):
+                    problems.append(f"{where}: names a missing file: {path}")
+    return problems
+
+
+def code_paths(span):
+    """The repository paths named in a code span that do not exist."""
+    missing = []
+    for raw in PATH.findall(span):
+        raw = clean(raw)
+        if skipped(raw) or raw.rstrip("/") in PREFIXES:
+            continue
+        missing.extend(p for p in expand(raw) if not skipped(p) and not exists(p))
+    return missing
+
+
+def check_rustdoc():
+    """Relative links and docs.rs item links in the rustdoc; the crate doc's own checks."""
+    problems = []
+    lib = ROOT / "src" / "lib.rs"
+    for n, line in enumerate(lib.read_text().splitlines(), 1):
+        if re.match(r"^\s*#!\[doc\s*=\s*include_str!", line):
+            problems.append(f"src/lib.rs:{n}: the crate doc is included from a file; write it "
+                            "in src/lib.rs (`//!` lines) with intra-doc links")
+    for source in sorted((ROOT / "src").rglob("*.rs")):
+        name = source.relative_to(ROOT).as_posix()
+        fenced = False
+        for n, text in enumerate(source.read_text().splitlines(), 1):
+            m = RUSTDOC.match(text)
+            if not m:
+                fenced = False
+                continue
+            line = m.group(1)
+            where = f"{name}:{n}"
+            if line.lstrip().startswith(("```", "~~~")):
+                fenced = not fenced
+                continue
+            if DOCS_RS_ITEM.search(line):
+                problems.append(f"{where}: a hard-coded docs.rs link (use an intra-doc link)")
+            if fenced:
+                continue
+            prose = INLINE_CODE.sub("", line)
+            targets = LINK.findall(prose)
+            d = REF_DEF.match(prose)
+            if d:
+                targets.append(d.group(1))
+            for target in targets:
+                if (re.match(r"^[a-z][a-z0-9+.-]*:(?!:)", target) or target.startswith("#")
+                        or INTRA_DOC.match(target)):
+                    continue
+                problems.append(f"{where}: a relative link in rustdoc ({target}): it resolves "
+                                "nowhere on docs.rs; name the file in backticks")
+            if source == lib:
+                for span in (c.group(2) for c in INLINE_CODE.finditer(line)):
+                    for path in code_paths(span):
+                        problems.append(f"{where}: names a missing file: {path}")
     return problems
 
 
 def main():
-    problems = check()
+    problems = check() + check_rustdoc()
     for p in problems:
         print(p)
     if problems:
         print(f"check_docs: {len(problems)} problem(s)", file=sys.stderr)
         return 1
-    print("check_docs: every file the docs name exists; no removed names")
+    print("check_docs: every file the docs name exists; no removed names; no relative or "
+          "docs.rs item links in the rustdoc")
     return 0
 
 

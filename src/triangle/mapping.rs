@@ -1,50 +1,6 @@
-//! The contract every planar mapping family shares, as a trait: a sample type, a point
-//! type, the map, its inverse, its density and their batch forms.
-//! [`Triangle`](super::world::Triangle) and [`FixedTriangle`](super::world::FixedTriangle)
-//! sample with any of them.
-//!
-//! # The naming rule
-//!
-//! Every family (a module of free functions, and a unit type here that implements
-//! [`Mapping`] with them) spells the same operation the same way, as pbrt-v4's
-//! `sampling.h` does: `sample` (sample → point), `invert` (point → sample) and `pdf`
-//! (density w.r.t. area); `_64` for the 64-bit fixed-point forms, `_f32` / `_64_f64`
-//! for the float façades, and `_slice` for batches, which are [`Mapping::sample_slice`]
-//! and [`Mapping::invert_slice`] (so generic code gets each family's fastest batch:
-//! [`BasuOwen`]'s is a blocked 16-bit-lane form). A batch with more than a loop behind it
-//! keeps a free function of its own: [`basu_owen::sample_slice_soa`] (three output
-//! arrays) and [`basu_owen::sample_f32_slice`].
-//!
-//! | type | sample | point | functions |
-//! |---|---|---|---|
-//! | [`BasuOwen`] | `u32` | [`Barycentric`] | [`basu_owen::sample`], [`basu_owen::invert`] |
-//! | [`BasuOwen64`] | `u64` | [`Barycentric64`] | [`basu_owen::sample_64`], [`basu_owen::invert_64`] |
-//! | [`SquareRoot`] | `[u32; 2]` | [`Barycentric`] | [`square_root::sample`], [`square_root::invert`] |
-//! | [`LowDistortion`] | `[u32; 2]` | [`Barycentric`] | [`low_distortion::sample`], [`low_distortion::invert`] |
-//!
-//! ```
-//! use trisample::triangle::mapping::{BasuOwen, LowDistortion, Mapping};
-//!
-//! // The same generic code for every family.
-//! fn round_trips<M: Mapping>(u: M::Sample) -> bool
-//! where
-//!     M::Sample: PartialEq,
-//! {
-//!     M::invert(M::sample(u)) == u
-//! }
-//! assert!(round_trips::<BasuOwen>(0x1234_5678));
-//! assert!(round_trips::<LowDistortion>([7 << 20, 9 << 20]));
-//!
-//! // Batches: a trait method, the scalar map per element (or a faster equal form).
-//! let u = [0u32, 1 << 31, u32::MAX];
-//! let mut points = [trisample::Barycentric::CENTROID; 3];
-//! BasuOwen::sample_slice(&u, &mut points)?;
-//! assert_eq!(points[1], trisample::basu_owen::sample(1 << 31));
-//! let mut back = [0u32; 3];
-//! BasuOwen::invert_slice(&points, &mut back)?;
-//! assert_eq!(back, u);
-//! # Ok::<(), trisample::LengthError>(())
-//! ```
+// The planar mapping families as types: the `Mapping` trait, its `Point` types and the
+// unit types that implement it (re-exported at the crate root; the contract is on
+// `Mapping`).
 
 use super::{basu_owen, low_distortion, square_root};
 use crate::barycentric::{Barycentric, Barycentric64};
@@ -90,8 +46,55 @@ macro_rules! point {
 point!(Barycentric => super::vertices::point, Barycentric64 => super::vertices::point_64);
 
 /// A measure-preserving map from samples to points of the reference triangle, with its
-/// inverse (the sample whose cell contains a point). Implemented by the unit types of
-/// this module; each forwards to its family's free functions.
+/// inverse (the sample whose cell contains a point): the contract every planar mapping
+/// family shares, as a trait (a sample type, a point type, the map, its inverse, its
+/// density and their batch forms). Implemented by [`BasuOwen`], [`BasuOwen64`],
+/// [`SquareRoot`] and [`LowDistortion`]; each forwards to its family's free functions.
+/// [`Triangle`](crate::Triangle) and [`FixedTriangle`](crate::FixedTriangle)
+/// sample with any of them.
+///
+/// # The naming rule
+///
+/// Every family (a module of free functions, and a unit type here that implements
+/// [`Mapping`] with them) spells the same operation the same way, as pbrt-v4's
+/// `sampling.h` does: `sample` (sample → point), `invert` (point → sample) and `pdf`
+/// (density w.r.t. area); `_64` for the 64-bit fixed-point forms, `_f32` / `_64_f64`
+/// for the float façades, and `_slice` for batches, which are [`Mapping::sample_slice`]
+/// and [`Mapping::invert_slice`] (so generic code gets each family's fastest batch:
+/// [`BasuOwen`]'s is a blocked 16-bit-lane form). A batch with more than a loop behind it
+/// keeps a free function of its own: [`basu_owen::sample_slice_soa`] (three output
+/// arrays) and [`basu_owen::sample_f32_slice`].
+///
+/// | type | sample | point | functions |
+/// |---|---|---|---|
+/// | [`BasuOwen`] | `u32` | [`Barycentric`] | [`basu_owen::sample`], [`basu_owen::invert`] |
+/// | [`BasuOwen64`] | `u64` | [`Barycentric64`] | [`basu_owen::sample_64`], [`basu_owen::invert_64`] |
+/// | [`SquareRoot`] | `[u32; 2]` | [`Barycentric`] | [`square_root::sample`], [`square_root::invert`] |
+/// | [`LowDistortion`] | `[u32; 2]` | [`Barycentric`] | [`low_distortion::sample`], [`low_distortion::invert`] |
+///
+/// ```
+/// use trisample::{BasuOwen, LowDistortion, Mapping};
+///
+/// // The same generic code for every family.
+/// fn round_trips<M: Mapping>(u: M::Sample) -> bool
+/// where
+///     M::Sample: PartialEq,
+/// {
+///     M::invert(M::sample(u)) == u
+/// }
+/// assert!(round_trips::<BasuOwen>(0x1234_5678));
+/// assert!(round_trips::<LowDistortion>([7 << 20, 9 << 20]));
+///
+/// // Batches: a trait method, the scalar map per element (or a faster equal form).
+/// let u = [0u32, 1 << 31, u32::MAX];
+/// let mut points = [trisample::Barycentric::CENTROID; 3];
+/// BasuOwen::sample_slice(&u, &mut points)?;
+/// assert_eq!(points[1], trisample::basu_owen::sample(1 << 31));
+/// let mut back = [0u32; 3];
+/// BasuOwen::invert_slice(&points, &mut back)?;
+/// assert_eq!(back, u);
+/// # Ok::<(), trisample::LengthError>(())
+/// ```
 pub trait Mapping {
     /// What one sample is: `u32`, `u64` or `[u32; 2]` fixed-point fractions.
     type Sample: Copy;

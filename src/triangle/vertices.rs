@@ -113,7 +113,7 @@ pub fn point_f32<const N: usize>(b: [f32; 3], triangle: &[[f32; N]; 3]) -> Optio
 /// `w0·A + w1·B + w2·C` for finite `f32` vertices and non-negative `f64` weights that
 /// sum to one, in `f64`, rounded once to `f32` and kept in the vertices' bounding box
 /// (the error bound of [`point_f32`]). Shared by [`point_f32`] and
-/// [`Triangle`](super::world::Triangle).
+/// [`Triangle`](crate::Triangle).
 #[inline]
 pub(crate) fn combine_f32<const N: usize>(w: [f64; 3], triangle: &[[f32; N]; 3]) -> [f32; N] {
     let [w0, w1, w2] = w;

@@ -1,57 +1,4 @@
-//! Triangles in world space: built once from three vertices, then sampled by any
-//! [`Mapping`], with their area, density and inverse. [`Triangle`] has `f32` vertices
-//! (renderers); [`FixedTriangle`] has `i32` fixed-point vertices (firmware). Both work in
-//! 2-D or 3-D (`N`, default 3).
-//!
-//! ```
-//! use trisample::triangle::mapping::{BasuOwen, SquareRoot};
-//! use trisample::triangle::world::Triangle;
-//!
-//! let light = Triangle::new([[0.0, 2.0, 0.0], [1.0, 2.0, 0.0], [0.0, 2.0, 1.0]])?;
-//! assert_eq!(light.area(), 0.5);
-//! assert_eq!(light.pdf(), 2.0); // 1 / area, with respect to world-space area
-//!
-//! // A u32 sample goes straight to a world point: all 32 bits are used.
-//! // 0x8000_0000 is the base-4 digit 2 first: the corner cell at the second vertex.
-//! let p = light.sample::<BasuOwen>(0x8000_0000);
-//! assert!(p[0] > 0.5 && p[1] == 2.0);
-//! // The inverse from a point (projected onto the plane, clamped into the triangle).
-//! assert_eq!(light.invert::<BasuOwen>(p), 0x8000_0000);
-//! // Other mappings the same way; an f32 point holds about 24 bits of a 2-D sample.
-//! let q = light.sample::<SquareRoot>([1 << 31, 1 << 30]);
-//! let [s0, s1] = light.invert::<SquareRoot>(q);
-//! assert!(s0.abs_diff(1 << 31) < 1 << 10 && s1.abs_diff(1 << 30) < 1 << 10);
-//! # Ok::<(), trisample::Error>(())
-//! ```
-//!
-//! # Accuracy
-//!
-//! A point is the convex combination of the vertices with the mapping's exact
-//! fixed-point weights, computed in `f64` and rounded once to `f32` (for `i32` vertices:
-//! exactly in `i128`, rounded once): see [`vertices`](super::vertices). The area is
-//! `½·|e0 × e1|` (edges from the third vertex) from the cross product's minors, each
-//! computed with one rounding in `f64`, then rounded to `f32`: within
-//! `2^-24 + (5.5 + 3K)·2^-53` relative of the exact area, `K = 1/sin` of the angle at
-//! `C`, and the `3K` term only when vertex coordinates differ by more than `2^29` in
-//! magnitude (the derivation is in the crate's geometry kernel, `src/geometry.rs`), so a
-//! triangle whose height is `10^-9` of its base still has its area within `4·10^-7`.
-//! `FixedTriangle`'s minors are exact in integers: within `6·2^-53`. The inverse solves
-//! for the barycentrics of the point's projection onto the triangle's plane from the
-//! same minors (Cauchy–Binet), clamps them into the triangle and hands them to the
-//! mapping's inverse; a point that `sample` produced comes back to its sample when the
-//! triangle resolves the mapping's cells at `f32` precision (cells of side `2^-16` of
-//! the triangle, i.e. any triangle whose size is within about `2^7` of its distance
-//! from the origin).
-//!
-//! # Degenerate triangles
-//!
-//! A triangle is degenerate exactly when its vertices are collinear or coincident, or
-//! (for `f32`) when its area underflows `f32`: thinness alone never makes it so.
-//! Zero-area vertices are accepted: `area` is `0`, `pdf` is
-//! `0` (there is no density to speak of; a renderer should skip the triangle), samples
-//! land on the segment or point the triangle collapsed to, and the inverse treats every
-//! point as the point `C` (the third vertex) and returns the sample of the point one
-//! unit from it (see [`Barycentric::from_f64`]).
+// Triangles in world space (`Triangle`, `FixedTriangle`): their contract is on `Triangle`.
 
 use super::mapping::{Mapping, Point};
 use super::vertices::combine_f32;
@@ -78,7 +25,60 @@ impl core::fmt::Display for TriangleError {
 impl core::error::Error for TriangleError {}
 
 /// A triangle with `f32` vertices `[A, B, C]` in `N` dimensions (default 3), for
-/// renderers. See the [module docs](self).
+/// renderers; [`FixedTriangle`] is the same with `i32` fixed-point vertices, for firmware.
+///
+/// Built once from three vertices, then sampled by any [`Mapping`], with its area,
+/// density and inverse; [`sample_slice`](Self::sample_slice) and
+/// [`invert_slice`](Self::invert_slice) are the batch forms.
+///
+/// ```
+/// use trisample::{BasuOwen, SquareRoot, Triangle};
+///
+/// let light = Triangle::new([[0.0, 2.0, 0.0], [1.0, 2.0, 0.0], [0.0, 2.0, 1.0]])?;
+/// assert_eq!(light.area(), 0.5);
+/// assert_eq!(light.pdf(), 2.0); // 1 / area, with respect to world-space area
+///
+/// // A u32 sample goes straight to a world point: all 32 bits are used.
+/// // 0x8000_0000 is the base-4 digit 2 first: the corner cell at the second vertex.
+/// let p = light.sample::<BasuOwen>(0x8000_0000);
+/// assert!(p[0] > 0.5 && p[1] == 2.0);
+/// // The inverse from a point (projected onto the plane, clamped into the triangle).
+/// assert_eq!(light.invert::<BasuOwen>(p), 0x8000_0000);
+/// // Other mappings the same way; an f32 point holds about 24 bits of a 2-D sample.
+/// let q = light.sample::<SquareRoot>([1 << 31, 1 << 30]);
+/// let [s0, s1] = light.invert::<SquareRoot>(q);
+/// assert!(s0.abs_diff(1 << 31) < 1 << 10 && s1.abs_diff(1 << 30) < 1 << 10);
+/// # Ok::<(), trisample::Error>(())
+/// ```
+///
+/// # Accuracy
+///
+/// A point is the convex combination of the vertices with the mapping's exact
+/// fixed-point weights, computed in `f64` and rounded once to `f32` (for `i32` vertices:
+/// exactly in `i128`, rounded once): see [`vertices`](crate::vertices). The area is
+/// `½·|e0 × e1|` (edges from the third vertex) from the cross product's minors, each
+/// computed with one rounding in `f64`, then rounded to `f32`: within
+/// `2^-24 + (5.5 + 3K)·2^-53` relative of the exact area, `K = 1/sin` of the angle at
+/// `C`, and the `3K` term only when vertex coordinates differ by more than `2^29` in
+/// magnitude (the derivation is in the crate's geometry kernel, `src/geometry.rs`), so a
+/// triangle whose height is `10^-9` of its base still has its area within `4·10^-7`.
+/// `FixedTriangle`'s minors are exact in integers: within `6·2^-53`. The inverse solves
+/// for the barycentrics of the point's projection onto the triangle's plane from the
+/// same minors (Cauchy–Binet), clamps them into the triangle and hands them to the
+/// mapping's inverse; a point that `sample` produced comes back to its sample when the
+/// triangle resolves the mapping's cells at `f32` precision (cells of side `2^-16` of
+/// the triangle, i.e. any triangle whose size is within about `2^7` of its distance
+/// from the origin).
+///
+/// # Degenerate triangles
+///
+/// A triangle is degenerate exactly when its vertices are collinear or coincident, or
+/// (for `f32`) when its area underflows `f32`: thinness alone never makes it so.
+/// Zero-area vertices are accepted: `area` is `0`, `pdf` is
+/// `0` (there is no density to speak of; a renderer should skip the triangle), samples
+/// land on the segment or point the triangle collapsed to, and the inverse treats every
+/// point as the point `C` (the third vertex) and returns the sample of the point one
+/// unit from it (see [`Barycentric::from_f64`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Triangle<const N: usize = 3> {
@@ -191,7 +191,8 @@ impl<const N: usize> Triangle<N> {
 
 /// A triangle with `i32` fixed-point vertices `[A, B, C]` in `N` dimensions (any
 /// fixed-point format; results are in the same format), for firmware. Every `i32` is
-/// valid, so construction cannot fail.
+/// valid, so construction cannot fail. Accuracy and degenerate triangles: as
+/// [`Triangle`]'s, with the minors exact in integers.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct FixedTriangle<const N: usize = 3> {

@@ -26,8 +26,8 @@ use trisample::generators::random::{Pcg32, hash32, hash32_pair};
 use trisample::generators::sobol::sobol02;
 use trisample::mesh::{Mesh, MeshSample};
 use trisample::spherical::SphericalTriangle;
-use trisample::triangle::{low_distortion, square_root};
 use trisample::{Barycentric, Barycentric64};
+use trisample::{low_distortion, square_root};
 
 /// One golden result: a function name, its input words and its output words.
 #[derive(Clone, Copy, Debug)]

@@ -92,7 +92,7 @@ pub fn slices(pairs: &[(u32, u32)], out_len: usize, triangle: [[i32; 2]; 3], f: 
 /// `≥ 0` (`0` exactly for a zero or infinite area), and every mapping's point finite
 /// and inside the vertices' bounding box; inverses of any point total.
 pub fn world_triangle(v: [[u32; 3]; 3], u: u32, pair: [u32; 2], p: [u32; 3]) {
-    use trisample::triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
+    use trisample::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
     use trisample::{Triangle, TriangleError};
     let v = v.map(|x| x.map(f32::from_bits));
     let finite = v.iter().flatten().all(|x| x.is_finite());

@@ -3,7 +3,7 @@
 
 use core::ffi::c_int;
 
-use trisample::triangle::{basu_owen, low_distortion, square_root};
+use trisample::{basu_owen, low_distortion, square_root};
 use trisample::{Barycentric, Barycentric64};
 
 use crate::trisample_status::TRISAMPLE_ERROR_NOT_A_POINT;

@@ -4,7 +4,7 @@
 
 use core::ffi::c_int;
 
-use trisample::triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
+use trisample::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
 use trisample::{Barycentric, FixedTriangle, Triangle};
 
 use crate::planar::{point, point_64};

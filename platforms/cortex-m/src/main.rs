@@ -25,7 +25,7 @@ const GOLDEN: &str = include_str!("../../../tests/golden/vectors.txt");
 /// The mappings as stand-alone symbols: one line per function measured by the size
 /// report (`probe_<module>_<function>`).
 mod probes {
-    use trisample::triangle::{low_distortion, square_root};
+    use trisample::{low_distortion, square_root};
     use trisample::{Barycentric, Barycentric64, basu_owen};
 
     macro_rules! probes {

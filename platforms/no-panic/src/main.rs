@@ -44,7 +44,7 @@ use trisample::light_sampling::{
 };
 use trisample::mesh::{self, Mesh, MeshError};
 use trisample::spherical::SphericalTriangle;
-use trisample::triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
+use trisample::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
 use trisample::{
     Barycentric, Barycentric64, basu_owen, bits, low_distortion, sample_from_f32, sample_from_f64,
     sample_to_f32, square_root, vertices,
@@ -271,7 +271,7 @@ fn exercise() {
         ft.is_degenerate(),
         ft.barycentric::<Barycentric>(any([0; 3])),
     ));
-    keep(trisample::triangle::mapping::Point::combine_fixed(
+    keep(trisample::Point::combine_fixed(
         any(Barycentric64::from_f64(0.5, 0.25)),
         &any([[0i32; 3]; 3]),
     ));

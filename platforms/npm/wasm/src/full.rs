@@ -13,7 +13,7 @@ use trisample::generators::random::Pcg32;
 use trisample::generators::scramble::Randomization;
 use trisample::generators::sobol::Sobol02;
 use trisample::spherical::{SphericalTriangle, SphericalTriangleError};
-use trisample::triangle::mapping::{BasuOwen, LowDistortion, SquareRoot};
+use trisample::{BasuOwen, LowDistortion, SquareRoot};
 use trisample::{Barycentric64, Triangle, basu_owen, low_distortion, square_root};
 
 fn f(w: u32) -> f32 {
