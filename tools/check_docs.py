@@ -61,6 +61,8 @@ OLD_NAMES = [
     (r"\buniform::", "`uniform::` (now `square_root::`)"),
     (r"examples/sample\b", "`examples/sample` (the CLI is `cli/`)"),
     (r"--example sample\b", "`--example sample` (now `cargo run --release -p trisample-cli --`)"),
+    (r"--example report\b", "`--example report` (now `cargo run --release -p trisample-lab --bin report`)"),
+    (r"\blab/examples/report\b", "`lab/examples/report` (now `lab/src/bin/report`)"),
     (r"\bfill_tables\b", "`fill_tables` (now `Pmj02BnSampler::tables_into`)"),
     (r"\bpmj::fill\b", "`pmj::fill` (now `pmj::points_into`)"),
     (r"\bto_vec\b", "`pmj::to_vec` (removed)"),

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The report (lab/examples/report, package trisample-lab) in its quick form (about 30 s
-# after a release build of the example), then a check that every output it links from
+# The report (the binary lab/src/bin/report, package trisample-lab) in its quick form
+# (about 30 s after a release build of the binary), then a check that every output it links from
 # index.html exists and the summary is not empty.
 set -euo pipefail
-cargo run --release -p trisample-lab --example report -- --quick > /dev/null
+cargo run --release -p trisample-lab --bin report -- --quick > /dev/null
 out="${CARGO_TARGET_DIR:-target}/report"
 for f in summary.md report.md tables.csv index.html discrepancy.svg \
          convergence_smooth.svg convergence_edge.svg convergence_light.svg convergence_shadowed.svg \

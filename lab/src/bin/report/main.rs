@@ -1,8 +1,8 @@
 //! `report`: the seed's figures and its variance experiment, reproduced and extended.
 //!
 //! ```text
-//! cargo run --release -p trisample-lab --example report              # the full report (about 80 s of CPU)
-//! cargo run --release -p trisample-lab --example report -- --quick   # the CI version (about 5 s of CPU)
+//! cargo run --release -p trisample-lab --bin report                  # the full report (about 80 s of CPU)
+//! cargo run --release -p trisample-lab --bin report -- --quick       # the CI version (about 5 s of CPU)
 //! ```
 //!
 //! Everything is written to `target/report/` (or `--out DIR`): the figures (SVG), the
