@@ -49,7 +49,6 @@ PREFIXES = ("src", "tests", "platforms", "lab", "cli", "tools", ".ci", "fuzz", "
 GENERATED = (
     "target/",
     "platforms/c/lib/",
-    "platforms/wasm/pkg/",
     "platforms/npm/package/wasm/",
     "fuzz/target/",
     "fuzz/artifacts/",

@@ -1,5 +1,7 @@
 // The installed package against tests/golden/vectors.txt (GOLDEN names the file), as a
-// user's project would import it. Run by platforms/npm/test.sh under `node --test`.
+// user's project would import it; and the golden generator itself compiled to wasm32
+// (GOLDEN_WASM names the module, platforms/npm/golden-wasm), whose text must be the
+// file's, bit for bit. Run by platforms/npm/test.sh under `node --test`.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -133,6 +135,24 @@ test('full: spherical triangles on both paths match the golden vectors', async (
   assert.deepEqual(bitsOf(ts.sphericalSampleInto(f32(i.slice(0, 9)), f32(i.slice(9)), o, { precise: true })), out);
   assert.throws(() => ts.sphericalSample(f32(i.slice(0, 9)), f32(i.slice(9)), { precise: 1 }), TrisampleError);
   assert.throws(() => ts.sphericalSolidAngle(f32(i.slice(0, 9)), { fast: true }), TrisampleError);
+});
+
+// Every line of the file, the families below that the package has no function for
+// included, computed on wasm32 by the generator the host test runs.
+test('the golden generator on wasm32 prints the golden file, bit for bit', async () => {
+  const { instance } = await WebAssembly.instantiate(readFileSync(process.env.GOLDEN_WASM), {});
+  const { memory, golden: write, __heap_base: heapBase } = instance.exports;
+  const base = heapBase.value;
+  for (let capacity = 1 << 16; ; capacity *= 2) {
+    const end = base + capacity;
+    if (end > memory.buffer.byteLength) memory.grow(Math.ceil((end - memory.buffer.byteLength) / 65536));
+    const len = write(base, capacity);
+    if (len !== 0xffffffff) {
+      assert.equal(new TextDecoder().decode(new Uint8Array(memory.buffer, base, len)), golden);
+      break;
+    }
+    assert.ok(capacity < 1 << 26, 'the golden text fits in 64 MiB');
+  }
 });
 
 // Families of the golden file the package does not check here, with the reason; any
