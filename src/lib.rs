@@ -181,7 +181,7 @@
 //!
 //!     // By solid angle, from a shading point below the light facing up (pbrt-v4's
 //!     // sampling, with Basu–Owen's points): the density is per steradian.
-//!     let sampler = TriangleLightSampler::new(vertices, [0.2, 0.0, 0.2], [0.0, 1.0, 0.0]);
+//!     let sampler = TriangleLightSampler::new(&light, [0.2, 0.0, 0.2], [0.0, 1.0, 0.0]);
 //!     if let Some(s) = sampler.sample_basu_owen(u) {
 //!         assert!(s.pdf > 0.0 && s.distance > 0.0);
 //!         assert!(s.direction[1] > 0.0);
@@ -222,11 +222,12 @@ mod error;
 mod float_math;
 pub mod generators;
 mod geometry;
-pub mod light_sampling;
+mod light;
 pub mod mesh;
 mod sample_format;
 pub mod spherical;
 mod triangle;
+mod vector;
 
 pub use barycentric::{Barycentric, Barycentric64, BarycentricError};
 pub use batch::LengthError;
@@ -235,12 +236,13 @@ pub use fixed;
 /// The `heapless` the generators' `heapless::Vec` helpers use (version 0.9), so that a
 /// crate on another `heapless` can name the same types.
 pub use heapless;
+pub use light::{choice as light_choice, sampling as light_sampling};
 pub use mesh::{Mesh, MeshError, MeshSample};
 pub use sample_format::{sample_from_f32, sample_from_f64, sample_to_f32};
 pub use triangle::UNIFORM_DENSITY;
 pub use triangle::mapping::{BasuOwen, BasuOwen64, LowDistortion, Mapping, Point, SquareRoot};
 pub use triangle::world::{FixedTriangle, Triangle, TriangleError};
-pub use triangle::{basu_owen, light_choice, low_distortion, square_root, vertices};
+pub use triangle::{basu_owen, low_distortion, square_root, vertices};
 
 // The README's example, compiled and run by `cargo test --doc` so that the landing page
 // keeps a program that builds; the README is not part of the rendered documentation.

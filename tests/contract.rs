@@ -210,7 +210,10 @@ fn run(op: &str, args: &[&str]) -> Result<Outcome, NotApplicable> {
             Outcome::Value(bilinear_pdf([x, y], [w0, w1, w2, w3]).into())
         }
         "light_strategy" => {
-            let s = light_sampler(&f32s(args)?)?;
+            let s = match light_sampler(&f32s(args)?)? {
+                Ok(s) => s,
+                Err(refused) => return Ok(refused),
+            };
             Outcome::Choice(match s.strategy() {
                 Strategy::Area => "area",
                 Strategy::Spherical => "spherical",
@@ -223,7 +226,10 @@ fn run(op: &str, args: &[&str]) -> Result<Outcome, NotApplicable> {
             let (Some(scene), Some(&[dx, dy, dz])) = (v.get(..15), v.get(15..)) else {
                 return Err(NotApplicable);
             };
-            Outcome::Value(light_sampler(scene)?.pdf([dx, dy, dz]).into())
+            match light_sampler(scene)? {
+                Ok(s) => Outcome::Value(s.pdf([dx, dy, dz]).into()),
+                Err(refused) => refused,
+            }
         }
         "basu_owen_sample_slice" => {
             use trisample::Mapping;
@@ -263,16 +269,20 @@ fn run(op: &str, args: &[&str]) -> Result<Outcome, NotApplicable> {
     })
 }
 
-/// The sampler of a light (9 floats), a receiver (3) and its normal (3).
-fn light_sampler(v: &[f32]) -> Result<TriangleLightSampler, NotApplicable> {
+/// The sampler of a light (9 floats), a receiver (3) and its normal (3); the light's
+/// `Triangle::new` error as the outcome when a vertex is not finite.
+fn light_sampler(v: &[f32]) -> Result<Result<TriangleLightSampler, Outcome>, NotApplicable> {
     if v.len() != 15 {
         return Err(NotApplicable);
     }
-    Ok(TriangleLightSampler::new(
-        vertices(&v[..9]),
+    let Ok(light) = Triangle::new(vertices(&v[..9])) else {
+        return Ok(Err(Outcome::Error("non_finite")));
+    };
+    Ok(Ok(TriangleLightSampler::new(
+        &light,
         [v[9], v[10], v[11]],
         [v[12], v[13], v[14]],
-    ))
+    )))
 }
 
 fn expected(expect: &str) -> (Outcome, f64) {

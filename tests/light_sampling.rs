@@ -7,11 +7,17 @@
 mod common;
 
 use rand::{Rng, RngCore};
+use trisample::Triangle;
 use trisample::light_sampling::{
     LightSample, MAX_SPHERICAL_SAMPLE_AREA, MIN_COSINE_WEIGHT, MIN_SPHERICAL_SAMPLE_AREA, Strategy,
     TriangleLightSampler, bilinear_pdf, invert_bilinear, sample_bilinear,
 };
 use trisample::spherical::SphericalTriangle;
+
+/// The light with vertices `v` (finite in every test).
+fn tri(v: [[f32; 3]; 3]) -> Triangle<3> {
+    Triangle::new(v).expect("a finite light")
+}
 
 const WEIGHTS: [[f32; 4]; 7] = [
     [1.0, 1.0, 1.0, 1.0],
@@ -267,7 +273,7 @@ fn integrand(n: V, s: &LightSample) -> f64 {
 /// Mean and standard error over `seeds` seeds of the `per_seed`-sample estimate of
 /// `∫ f dω` (f the clamped cosine, or 1 for a zero normal).
 fn estimate(c: &Case, basu_owen: bool, seeds: u32, per_seed: u32) -> (f64, f64) {
-    let sampler = TriangleLightSampler::new(c.light, c.receiver, c.normal);
+    let sampler = TriangleLightSampler::new(&tri(c.light), c.receiver, c.normal);
     let n = widen(c.normal);
     let mut means = Vec::new();
     for seed in 0..seeds {
@@ -298,7 +304,7 @@ fn estimate(c: &Case, basu_owen: bool, seeds: u32, per_seed: u32) -> (f64, f64) 
 #[test]
 fn both_estimators_are_unbiased_against_lamberts_formula() {
     for c in cases() {
-        let sampler = TriangleLightSampler::new(c.light, c.receiver, c.normal);
+        let sampler = TriangleLightSampler::new(&tri(c.light), c.receiver, c.normal);
         assert_eq!(sampler.strategy(), c.strategy, "{}", c.name);
         if c.name.starts_with("just below") {
             // Area sampling 1e-3 below the light: the estimator's variance grows as
@@ -343,7 +349,7 @@ fn both_estimators_are_unbiased_against_lamberts_formula() {
 fn samples_lie_on_the_light_and_their_density_is_pdf() {
     let mut r = common::rng(99);
     for c in cases() {
-        let sampler = TriangleLightSampler::new(c.light, c.receiver, c.normal);
+        let sampler = TriangleLightSampler::new(&tri(c.light), c.receiver, c.normal);
         let v = c.light.map(widen);
         let plane = cross(sub(v[1], v[0]), sub(v[2], v[0]));
         let x = widen(c.receiver);
@@ -397,7 +403,7 @@ fn pdf_integrates_to_one_over_the_light() {
         .into_iter()
         .filter(|c| !c.name.starts_with("just below"))
     {
-        let sampler = TriangleLightSampler::new(c.light, c.receiver, c.normal);
+        let sampler = TriangleLightSampler::new(&tri(c.light), c.receiver, c.normal);
         let t = SphericalTriangle::new(c.light.map(|v| {
             [
                 v[0] - c.receiver[0],
@@ -433,7 +439,7 @@ fn near_the_plane_area_samples_are_uniform() {
         .into_iter()
         .find(|c| c.name.starts_with("just below"))
         .unwrap();
-    let sampler = TriangleLightSampler::new(c.light, c.receiver, c.normal);
+    let sampler = TriangleLightSampler::new(&tri(c.light), c.receiver, c.normal);
     assert_eq!(sampler.strategy(), Strategy::Area);
     let v = c.light.map(widen);
     let area = 0.5 * norm(cross(sub(v[1], v[0]), sub(v[2], v[0])));
@@ -497,7 +503,7 @@ fn the_warp_corners_are_the_vertices_arvos_map_puts_there() {
             ];
         }
         let normal = [r.random::<f32>() - 0.5, 1.0, r.random::<f32>() - 0.5];
-        let s = TriangleLightSampler::new(v, [0.0; 3], normal);
+        let s = TriangleLightSampler::new(&tri(v), [0.0; 3], normal);
         let Some(w) = s.weights() else { continue };
         let t = SphericalTriangle::new(v).unwrap();
         let nn = widen(normal).map(|c| c / norm(widen(normal)));
@@ -539,43 +545,44 @@ fn every_input_has_its_documented_result() {
     };
     // NaN and infinite inputs.
     for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+        // A non-finite light is refused once, by `Triangle::new`.
+        assert!(Triangle::new([[bad, 1.0, 0.0], light[1], light[2]]).is_err());
         assert!(none(&TriangleLightSampler::new(
-            [[bad, 1.0, 0.0], light[1], light[2]],
-            [0.0; 3],
+            &tri(light),
+            [0.0, bad, 0.0],
             up
         )));
-        assert!(none(&TriangleLightSampler::new(light, [0.0, bad, 0.0], up)));
         assert!(none(&TriangleLightSampler::new(
-            light,
+            &tri(light),
             [0.0; 3],
             [bad, 1.0, 0.0]
         )));
     }
     // Degenerate lights: coincident, collinear.
     assert!(none(&TriangleLightSampler::new(
-        [light[0], light[0], light[2]],
+        &tri([light[0], light[0], light[2]]),
         [0.0; 3],
         up
     )));
     assert!(none(&TriangleLightSampler::new(
-        [[0.0, 1.0, 0.0], [1.0, 1.0, 0.0], [2.0, 1.0, 0.0]],
+        &tri([[0.0, 1.0, 0.0], [1.0, 1.0, 0.0], [2.0, 1.0, 0.0]]),
         [0.0; 3],
         up
     )));
     // On the light's plane: outside, inside, at a vertex.
     for x in [[5.0, 1.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, -1.0]] {
-        let s = TriangleLightSampler::new(light, x, up);
+        let s = TriangleLightSampler::new(&tri(light), x, up);
         assert!(none(&s), "{x:?}");
         assert!(s.sample([0.3, 0.3]).is_none() && s.sample_basu_owen(7).is_none());
     }
     // Zero normal: no warp, density 1/Ω (the spherical branch).
-    let s = TriangleLightSampler::new(light, [0.0; 3], [0.0; 3]);
+    let s = TriangleLightSampler::new(&tri(light), [0.0; 3], [0.0; 3]);
     assert_eq!(s.strategy(), Strategy::Spherical);
     assert!(s.weights().is_none());
     let x = s.sample([0.2, 0.9]).unwrap();
     assert!((x.pdf - 1.0 / s.solid_angle()).abs() < 1e-6 * x.pdf);
     // Gates at the documented solid angles.
-    let g = TriangleLightSampler::new(light, [0.0, -0.2, 0.0], up);
+    let g = TriangleLightSampler::new(&tri(light), [0.0, -0.2, 0.0], up);
     assert!((MIN_SPHERICAL_SAMPLE_AREA..=MAX_SPHERICAL_SAMPLE_AREA).contains(&g.solid_angle()));
     // Samples: NaN as 0, out of range clamped.
     assert_eq!(g.sample([f32::NAN, f32::NAN]), g.sample([0.0, 0.0]));
@@ -592,13 +599,13 @@ fn every_input_has_its_documented_result() {
     }
     // A light facing away from the receiver's normal is still sampled (two-sided cosines).
     assert!(
-        TriangleLightSampler::new(light, [0.0; 3], [0.0, -1.0, 0.0])
+        TriangleLightSampler::new(&tri(light), [0.0; 3], [0.0, -1.0, 0.0])
             .sample([0.5, 0.5])
             .is_some()
     );
     // Huge coordinates: differences overflow f32, handled in f64.
     let far = [[-3e38, 1e38, -3e38], [3e38, 1e38, -3e38], [0.0, 1e38, 3e38]];
-    let h = TriangleLightSampler::new(far, [0.0, -3e38, 0.0], up);
+    let h = TriangleLightSampler::new(&tri(far), [0.0, -3e38, 0.0], up);
     assert_ne!(h.strategy(), Strategy::None);
     if let Some(s) = h.sample([0.5, 0.5]) {
         assert!(s.pdf.is_finite() && s.distance.is_finite());

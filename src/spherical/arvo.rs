@@ -2,11 +2,11 @@
 //! and density (the formulas and their care are in the [module docs](super)). Everything
 //! is computed in `f64` from the `f32` inputs and rounded to `f32` once, at the end.
 
-use super::vector::{
-    V3, add, cross, dot, length, narrow, normalize, scale, sub, tangent_towards, widen,
-};
 use super::{Method, SphericalTriangle};
 use crate::sample_format::clamp_unit_f32;
+use crate::vector::{
+    V3, add, cross, dot, length, narrow, normalize, scale, sub, tangent_towards, widen,
+};
 
 /// `p + (cos θ - 1)·p + sin θ·t`: the point at angle `θ` from the unit vector `p` along
 /// the unit tangent `t`, written as a correction to `p` (exact for small `θ`).

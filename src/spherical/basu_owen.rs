@@ -1,10 +1,10 @@
 //! The low-discrepancy spherical sampler (described in the [module docs](super)).
 
 use super::SphericalTriangle;
-use super::vector::narrow;
 use crate::batch::{LengthError, map_slice};
 use crate::sample_format::sample_from_f64;
 use crate::triangle::{basu_owen, low_distortion};
+use crate::vector::narrow;
 
 impl SphericalTriangle {
     /// A unit direction in the triangle for one `u32` sample: Basu–Owen point →

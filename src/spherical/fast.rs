@@ -13,32 +13,7 @@
 //! (or is not unit to `2^-20`, or is NaN) is recomputed by the `f64` path, so the
 //! bound is that of the check, [`FAST_PATH_BOUND`](super::FAST_PATH_BOUND).
 
-/// An `f32` 3-vector.
-type F3 = [f32; 3];
-
-fn sub(a: F3, b: F3) -> F3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn add(a: F3, b: F3) -> F3 {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-fn scale(a: F3, s: f32) -> F3 {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-
-fn dot(a: F3, b: F3) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: F3, b: F3) -> F3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
+use crate::vector::single::{F3, add, cross, dot, scale, sub};
 
 /// `x·y = p + e` exactly (Dekker's product with Veltkamp's split, no FMA), barring
 /// underflow (then off by at most a few `2^-149`).
@@ -53,6 +28,8 @@ fn two_product(x: f32, y: f32) -> (f32, f32) {
     (p, ((xh * yh - p) + xh * yl + xl * yh) + xl * yl)
 }
 
+// Not `crate::vector::single::cross`: exact products, for the bound the fast path's
+// derivation needs; nothing else uses it, so it stays here.
 /// `a × b` of unit `f32` vectors, each component within `2.01·2^-24` of the exact
 /// one (relative), plus a few `2^-149` where a product underflows: each
 /// `a_j·b_k - a_k·b_j` is `(p1 - p2) + (e1 - e2)` from [`two_product`] (derivation in
@@ -69,6 +46,8 @@ fn cross_accurate(a: F3, b: F3) -> F3 {
     ]
 }
 
+// `unit` and `unit_any` stay here, not in `crate::vector`: their preconditions and
+// error bounds are part of the fast path's derivation.
 /// `v / |v|` in `f32` (`v` non-zero, finite, not tiny: here `|v| ≥ 2^-10`), each
 /// component divided (so that `±e_i` stays exact: `√fl(x²) = |x|`); within `3.5·2^-24`
 /// of the exact unit vector.
@@ -285,7 +264,7 @@ fn cos_poly(x: f32) -> f32 {
 mod tests {
     extern crate std;
     use super::super::SphericalTriangle;
-    use super::super::vector::{dot, narrow, normalize, sub, widen};
+    use crate::vector::{dot, narrow, normalize, sub, widen};
 
     /// Random triangles (xorshift directions, cube-uniform then normalized by `new`):
     /// how many take the fast path, how often its check rejects, and how far its

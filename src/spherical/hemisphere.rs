@@ -10,7 +10,7 @@
 //! `a`'s direction.
 
 use super::SphericalTriangle;
-use super::vector::{V3, add, cross, dot, normalize, scale, sub};
+use crate::vector::{V3, add, cross, dot, normalize, scale, sub};
 use core::f64::consts::TAU;
 
 impl SphericalTriangle {

@@ -261,9 +261,8 @@ mod basu_owen;
 mod fast;
 mod hemisphere;
 mod orientation;
-mod vector;
 
-use vector::{V3, cross, dot, length, narrow, normalize, sub, tangent_towards, widen};
+use crate::vector::{self, V3, cross, dot, length, narrow, normalize, sub, tangent_towards, widen};
 
 /// When every side (as a chord of the unit sphere) is shorter than this,
 /// [`SphericalTriangle::sample`] uses the planar small-triangle limit of Arvo's map (see

@@ -1,9 +1,8 @@
 // The planar side of the crate: the mapping families (each a public module, re-exported
 // at the crate root with the `Mapping` types, the only path to them), world-space
-// triangles, barycentric-to-world combination and light choice.
+// triangles and barycentric-to-world combination.
 
 pub mod basu_owen;
-pub mod light_choice;
 pub mod low_distortion;
 pub(crate) mod mapping;
 pub mod square_root;

@@ -439,11 +439,13 @@ fn exercise() {
     keep(sample_bilinear(any([0.0; 2]), any([0.0; 4])));
     keep(invert_bilinear(any([0.0; 2]), any([0.0; 4])));
     keep(bilinear_pdf(any([0.0; 2]), any([0.0; 4])));
-    let light = TriangleLightSampler::new(any(v), any([0.0; 3]), any([0.0; 3]));
-    keep((light.strategy(), light.solid_angle(), light.weights()));
-    keep(light.sample(any([0.0; 2])));
-    keep(light.sample_basu_owen(any(0)));
-    keep(light.pdf(any([0.0; 3])));
+    if let Ok(t) = Triangle::new(any(v)) {
+        let light = TriangleLightSampler::new(&t, any([0.0; 3]), any([0.0; 3]));
+        keep((light.strategy(), light.solid_angle(), light.weights()));
+        keep(light.sample(any([0.0; 2])));
+        keep(light.sample_basu_owen(any(0)));
+        keep(light.pdf(any([0.0; 3])));
+    }
 
     // Error messages.
     if let Err(e) = <trisample::BasuOwen as trisample::Mapping>::sample_slice(

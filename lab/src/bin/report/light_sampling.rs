@@ -39,7 +39,7 @@ use trisample::generators::pmj02bn_sampler::Pmj02BnSampler;
 use trisample::generators::random::hash32_pair;
 use trisample::light_sampling::{LightSample, Strategy, TriangleLightSampler};
 use trisample::spherical::SphericalTriangle;
-use trisample::{basu_owen, square_root};
+use trisample::{Triangle, basu_owen, square_root};
 
 pub const METHODS: [&str; 7] = [
     "area-square-root",
@@ -283,14 +283,15 @@ pub fn run(cfg: &Config, seed: &seed_conditions::Results, out: &Path) -> std::io
     );
     let nl = scene.lights.len();
     let max_spp = *SPPS.iter().max().expect("spps");
-    let lights: Vec<(V3, f64, [[f32; 3]; 3])> = scene
+    let lights: Vec<(V3, f64, Triangle<3>)> = scene
         .lights
         .iter()
         .map(|l| {
             (
                 render::emitting_normal(&l.tri),
                 l.tri.area(),
-                [l.tri.a.f32(), l.tri.b.f32(), l.tri.c.f32()],
+                Triangle::new([l.tri.a.f32(), l.tri.b.f32(), l.tri.c.f32()])
+                    .expect("the scene's lights are finite"),
             )
         })
         .collect();
@@ -350,11 +351,12 @@ pub fn run(cfg: &Config, seed: &seed_conditions::Results, out: &Path) -> std::io
                 let u2 = dims[1][k].map(to_f32);
                 let u1 = one[k];
                 for (li, light) in scene.lights.iter().enumerate() {
-                    let (nrm, area, lf32) = lights[li];
+                    let (nrm, area, light_f32) = lights[li];
+                    let lf32 = light_f32.vertices();
                     let x32 = hit.x.f32();
                     let dirs = lf32.map(|v| [v[0] - x32[0], v[1] - x32[1], v[2] - x32[2]]);
                     let sph = SphericalTriangle::new(dirs).ok();
-                    let pbrt = TriangleLightSampler::new(lf32, x32, hit.n.f32());
+                    let pbrt = TriangleLightSampler::new(&light_f32, x32, hit.n.f32());
                     o.area_gate[li][0] += u64::from(pbrt.strategy() == Strategy::Area);
                     o.area_gate[li][1] += 1;
                     let area_pair = |bary: [f64; 3]| {

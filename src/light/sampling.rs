@@ -55,8 +55,9 @@
 //!
 //! # Every input
 //!
-//! - **NaN or infinite** coordinates of the light, the receiver or the normal: the
-//!   sampler is [`Strategy::None`]: no sample (`None`), density 0.
+//! - **NaN or infinite** coordinates of the receiver or the normal: the sampler is
+//!   [`Strategy::None`]: no sample (`None`), density 0. The light's are refused once,
+//!   by [`Triangle::new`].
 //! - **Zero normal** (all three components zero, as pbrt's `ns == 0` for a point in a
 //!   medium): no warp, the density is `1/Ω` (pbrt-v4 does the same). The normal need
 //!   not be unit length; it is normalized in `f64`.
@@ -79,6 +80,7 @@
 //! # Example
 //!
 //! ```
+//! use trisample::Triangle;
 //! use trisample::light_sampling::{Strategy, TriangleLightSampler, bilinear_pdf, sample_bilinear};
 //!
 //! // The bilinear warp: more samples towards the heavier corners, density 4·bilerp/Σw.
@@ -87,8 +89,8 @@
 //! assert!(p[1] > 0.5 && bilinear_pdf(p, w) > 0.0);
 //!
 //! // A light 1 above a receiver on the ground, facing down: pbrt-v4's spherical branch.
-//! let light = [[-1.0, 1.0, -1.0], [1.0, 1.0, -1.0], [0.0, 1.0, 1.0]];
-//! let s = TriangleLightSampler::new(light, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
+//! let light = Triangle::new([[-1.0, 1.0, -1.0], [1.0, 1.0, -1.0], [0.0, 1.0, 1.0]])?;
+//! let s = TriangleLightSampler::new(&light, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
 //! assert_eq!(s.strategy(), Strategy::Spherical);
 //! let x = s.sample([0.3, 0.7]).expect("a sample");
 //! assert!((x.point[1] - 1.0).abs() < 1e-6 && x.direction[1] > 0.0);
@@ -97,15 +99,18 @@
 //! let y = s.sample_basu_owen(0x9e37_79b9).expect("a sample");
 //! assert!((s.pdf(y.direction) - y.pdf).abs() < 1e-4 * y.pdf);
 //! // Far away (Ω < 3e-4 sr): area sampling.
-//! let far = TriangleLightSampler::new(light, [0.0, -300.0, 0.0], [0.0, 1.0, 0.0]);
+//! let far = TriangleLightSampler::new(&light, [0.0, -300.0, 0.0], [0.0, 1.0, 0.0]);
 //! assert_eq!(far.strategy(), Strategy::Area);
 //! // On the light's plane: nothing to sample.
-//! let on = TriangleLightSampler::new(light, [5.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
+//! let on = TriangleLightSampler::new(&light, [5.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
 //! assert!(on.sample([0.5, 0.5]).is_none() && on.pdf([1.0, 0.0, 0.0]) == 0.0);
+//! # Ok::<(), trisample::Error>(())
 //! ```
 
+use crate::Triangle;
 use crate::spherical::SphericalTriangle;
 use crate::triangle::{basu_owen, low_distortion};
+use crate::vector::{V3, axpy, cross, dot, narrow, sub, widen};
 
 /// Below this solid angle (steradians) pbrt-v4 samples a triangle by area, not by solid
 /// angle (`MinSphericalSampleArea`).
@@ -122,31 +127,11 @@ pub const MIN_COSINE_WEIGHT: f32 = 0.01;
 /// The largest `f32` below one (pbrt's `OneMinusEpsilon`).
 const F32_BELOW_ONE: f32 = 1.0 - f32::EPSILON / 2.0;
 
-type V = [f64; 3];
+type V = V3;
 
-fn sub(a: V, b: V) -> V {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: V, b: V) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: V, b: V) -> V {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn axpy(x: V, t: f64, d: V) -> V {
-    [x[0] + t * d[0], x[1] + t * d[1], x[2] + t * d[2]]
-}
-fn widen(v: [f32; 3]) -> V {
-    v.map(f64::from)
-}
-#[allow(clippy::cast_possible_truncation)] // rounding to f32 is the point
-fn narrow(v: V) -> [f32; 3] {
-    v.map(|x| x as f32)
-}
+// Not `crate::vector::normalize`: this one divides each component by the length (that
+// one multiplies by its reciprocal, a rounding apart), and the light samples' golden
+// vectors were recorded with this form, so it stays here.
 /// `v / |v|` without overflow or underflow (scaled by its largest component first).
 fn unit(v: V) -> Option<V> {
     let m = v[0].abs().max(v[1].abs()).max(v[2].abs());
@@ -281,8 +266,8 @@ pub enum Strategy {
     /// By solid angle: the bilinear cosine warp (when the normal is not zero), then
     /// Arvo's map.
     Spherical,
-    /// Nothing to sample: a non-finite input, a degenerate light, or a receiver on the
-    /// light's plane (module docs).
+    /// Nothing to sample: a non-finite receiver or normal, a degenerate light, or a
+    /// receiver on the light's plane (module docs).
     None,
 }
 
@@ -323,10 +308,11 @@ pub struct TriangleLightSampler {
 impl TriangleLightSampler {
     /// The sampler of the triangle light `light` from the point `receiver` with the
     /// (shading) normal `normal` (any length; zero for no cosine warp). Never fails: an
-    /// input with nothing to sample gives [`Strategy::None`] (module docs).
+    /// input with nothing to sample gives [`Strategy::None`] (module docs). The light's
+    /// vertices are finite ([`Triangle::new`] refuses the others).
     #[must_use]
-    pub fn new(light: [[f32; 3]; 3], receiver: [f32; 3], normal: [f32; 3]) -> Self {
-        let vertices = light.map(widen);
+    pub fn new(light: &Triangle<3>, receiver: [f32; 3], normal: [f32; 3]) -> Self {
+        let vertices = light.vertices().map(widen);
         let x = widen(receiver);
         let mut s = Self {
             vertices,
@@ -338,12 +324,7 @@ impl TriangleLightSampler {
             spherical: None,
             weights: None,
         };
-        let finite = light
-            .iter()
-            .flatten()
-            .chain(&receiver)
-            .chain(&normal)
-            .all(|c| c.is_finite());
+        let finite = receiver.iter().chain(&normal).all(|c| c.is_finite());
         if !finite {
             return s;
         }

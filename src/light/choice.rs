@@ -51,6 +51,7 @@
 
 use crate::Triangle;
 use crate::geometry;
+use crate::vector::{dot, length_squared, sub};
 
 /// The mapping to sample the light with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -114,15 +115,18 @@ impl LightGeometry {
         let x = point.map(f64::from);
         let n = normal.map(f64::from);
         let c: [f64; 3] = core::array::from_fn(|k| (v[0][k] + v[1][k] + v[2][k]) / 3.0);
-        let r2 = v.iter().map(|p| norm2(sub(*p, c))).fold(0.0, f64::max);
+        let r2 = v
+            .iter()
+            .map(|p| length_squared(sub(*p, c)))
+            .fold(0.0, f64::max);
         // The plane's normal from the geometry kernel: each component rounded once, so a
         // thin light keeps its plane.
         let plane = geometry::normal_f32(&light.vertices());
         let to_c = sub(c, x);
         // h² = ((c - x)·m)² / |m|², d² = |c - x|² - h².
-        let m2 = norm2(plane);
+        let m2 = length_squared(plane);
         let h2 = dot(to_c, plane) * dot(to_c, plane) / m2;
-        let d2 = (norm2(to_c) - h2).max(0.0);
+        let d2 = (length_squared(to_c) - h2).max(0.0);
         let above = v.iter().map(|p| dot(n, sub(*p, x)));
         let (lo, hi) = above.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), a| {
             (lo.min(a), hi.max(a))
@@ -148,16 +152,4 @@ impl LightGeometry {
             TwoDimensionalSamples::FreshNets => Choice::SquareRoot,
         }
     }
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn norm2(a: [f64; 3]) -> f64 {
-    dot(a, a)
 }
