@@ -130,8 +130,8 @@ const F32_BELOW_ONE: f32 = 1.0 - f32::EPSILON / 2.0;
 type V = V3;
 
 // Not `crate::vector::normalize`: this one divides each component by the length (that
-// one multiplies by its reciprocal, a rounding apart), and the light samples' golden
-// vectors were recorded with this form, so it stays here.
+// one multiplies by its reciprocal, a rounding apart, and checks every component for
+// NaN), so switching would move the light samples' bits; it stays here.
 /// `v / |v|` without overflow or underflow (scaled by its largest component first).
 fn unit(v: V) -> Option<V> {
     let m = v[0].abs().max(v[1].abs()).max(v[2].abs());
