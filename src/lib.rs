@@ -104,9 +104,9 @@
 //! | Basu–Owen or the square-root map, for this light and shading point? | [`light_choice::LightGeometry::choose`] |
 //! | sample points to feed the mappings | [`generators`]: [`radical_inverse`](generators::radical_inverse), [`sobol`](generators::sobol), [`pmj`](generators::pmj), [`stratified`](generators::stratified), [`lattice`](generators::lattice), [`blue_noise`](generators::blue_noise), [`scramble`](generators::scramble) |
 //! | the points pbrt-v4's pmj02bn sampler draws | [`generators::pmj02bn_sampler::Pmj02BnSampler`] |
-//! | `f32` samples from a renderer's sampler | [`sample_from_f32`] (exact on `[0, 1)`), then any `u32` form; or [`basu_owen::sample_f32`] |
+//! | `f32` samples from a renderer's sampler | [`sample_from_f32`] (exact on `[0, 1)`), then any `u32` form; or [`basu_owen::sample_f32`], [`spherical::SphericalTriangle::sample_f32`] |
 //! | `f32` out | [`Barycentric::to_f32`], [`sample_to_f32`], [`Triangle`] |
-//! | batches | [`Mapping::sample_slice`], [`Mapping::invert_slice`], [`basu_owen::sample_f32_slice`], [`basu_owen::sample_slice_soa`] (three output arrays), [`vertices::point_slice`], [`Mesh::sample_slice`], [`spherical::SphericalTriangle::sample_slice`] |
+//! | batches | [`Mapping::sample_slice`], [`Mapping::invert_slice`], [`basu_owen::sample_f32_slice`], [`basu_owen::sample_slice_soa`] (three output arrays), [`vertices::point_slice`], [`Mesh::sample_slice`], [`spherical::SphericalTriangle::sample_slice`], [`spherical::SphericalTriangle::sample_f32_slice`] |
 //! | the inverse: the sample of a point | [`basu_owen::invert`], [`Mapping::invert`], [`Triangle::invert`], [`FixedTriangle::invert`], [`spherical::SphericalTriangle::invert`] |
 //! | one error type for `?` | [`Error`] |
 //! | the digit interleaving the mappings use | [`bits`] |

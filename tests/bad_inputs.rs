@@ -43,7 +43,7 @@ fn spherical_pdf_is_zero_for_zero_or_nan_directions_and_never_infinite() {
     let sliver = SphericalTriangle::new([a, b, c]).unwrap();
     assert!(!sliver.uses_planar_fallback() && sliver.solid_angle() > 0.0);
     assert!(1.0 / sliver.solid_angle() == f32::INFINITY);
-    assert_eq!(sliver.pdf(sliver.sample([0.5, 0.5])), f32::MAX);
+    assert_eq!(sliver.pdf(sliver.sample_f32([0.5, 0.5])), f32::MAX);
 }
 
 #[test]
@@ -156,7 +156,8 @@ fn every_slice_form_reports_a_mismatch_and_writes_nothing() {
     );
     assert_eq!(outf, [None; 2]);
     let tri = SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]).unwrap();
-    assert_eq!(tri.sample_slice(&[[0.5; 2]; 3], &mut f3), Err(mismatch));
+    assert_eq!(tri.sample_slice(&[[1 << 31; 2]; 3], &mut f3), Err(mismatch));
+    assert_eq!(tri.sample_f32_slice(&[[0.5; 2]; 3], &mut f3), Err(mismatch));
     assert_eq!(
         tri.sample_basu_owen_slice(&[1, 2, 3], &mut f3),
         Err(mismatch)
@@ -290,9 +291,9 @@ fn spherical_triangle_refuses_non_finite_and_zero_vertices_only() {
         ([1e-45, 0.0, 0.0], [0.0, 3e38, 0.0], z),
     ] {
         let t = SphericalTriangle::new([a, b, c]).unwrap();
-        let w = t.sample([0.5, 0.5]);
+        let w = t.sample_f32([0.5, 0.5]);
         assert!(w.iter().all(|c| c.is_finite()), "{w:?}");
-        assert!(t.invert(w).iter().all(|u| (0.0..1.0).contains(u)));
+        assert!(t.invert_f32(w).iter().all(|u| (0.0..1.0).contains(u)));
         assert!(t.pdf(w).is_finite());
     }
 }

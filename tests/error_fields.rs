@@ -57,7 +57,14 @@ fn batch_forms_name_the_input_length_as_needed_and_the_output_length_as_given() 
     );
     let s = SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]).unwrap();
     let mut dirs = [[0f32; 3]; 2];
-    assert_eq!(s.sample_slice(&[[0.5f32; 2]; 3], &mut dirs), Err(len(3, 2)));
+    assert_eq!(
+        s.sample_slice(&[[1u32 << 31; 2]; 3], &mut dirs),
+        Err(len(3, 2))
+    );
+    assert_eq!(
+        s.sample_f32_slice(&[[0.5f32; 2]; 3], &mut dirs),
+        Err(len(3, 2))
+    );
     assert_eq!(
         s.sample_basu_owen_slice(&[1u32; 1], &mut dirs),
         Err(len(1, 2))

@@ -588,7 +588,7 @@ fn check_fast_against_precise(
             let top = square.map(|x| (x >> 8) as f32 / 16_777_216.0);
             let want = trisample::spherical::SphericalTriangle::new_precise(v)
                 .expect("valid")
-                .sample(top)
+                .sample_f32(top)
                 .map(f64::from);
             let d = [0, 1, 2].map(|i| got[i] - want[i]);
             let distance = dot(d, d).sqrt();

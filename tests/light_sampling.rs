@@ -417,7 +417,7 @@ fn pdf_integrates_to_one_over_the_light() {
         let mut sum = 0.0;
         for i in 0..n {
             for j in 0..n {
-                let d = t.sample([(i as f32 + 0.5) / n as f32, (j as f32 + 0.5) / n as f32]);
+                let d = t.sample_f32([(i as f32 + 0.5) / n as f32, (j as f32 + 0.5) / n as f32]);
                 sum += f64::from(sampler.pdf(d));
             }
         }
@@ -510,9 +510,9 @@ fn the_warp_corners_are_the_vertices_arvos_map_puts_there() {
         let cos = |d: [f32; 3]| (dot(nn, widen(d)).abs() as f32).max(MIN_COSINE_WEIGHT);
         let below = 1.0 - f32::EPSILON;
         let corners = [
-            t.sample([0.0, 0.0]),
-            t.sample([0.0, below]),
-            t.sample([below, below]),
+            t.sample_f32([0.0, 0.0]),
+            t.sample_f32([0.0, below]),
+            t.sample_f32([below, below]),
         ];
         let expect = [w[0], w[2], w[3]];
         for (d, e) in corners.iter().zip(expect) {

@@ -29,7 +29,7 @@ fn wide_triangle_sample_is_within_the_sample_bound() {
     us.extend(grid(33));
     for u in us {
         let want = arvo_f64(t.vertices(), u);
-        let d = sub(t.sample(u).map(f64::from), want);
+        let d = sub(t.sample_f32(u).map(f64::from), want);
         let dist = dot(d, d).sqrt();
         assert!(
             dist <= FAST_PATH_SAMPLE_BOUND,
@@ -57,7 +57,7 @@ fn thin_triangle_solid_angle_is_within_the_solid_angle_bound() {
         t.solid_angle(),
         t.uses_f32_fast_path()
     );
-    let pdf = f64::from(t.pdf(t.sample([0.5, 0.5])));
+    let pdf = f64::from(t.pdf(t.sample_f32([0.5, 0.5])));
     assert!(
         (pdf * want - 1.0).abs() <= FAST_PATH_SOLID_ANGLE_BOUND + 1e-7,
         "pdf {pdf}"

@@ -158,7 +158,7 @@ fn samples_are_unit_directions_inside_the_triangle() {
         let td = unit_vertices(&tri);
         for _ in 0..5_000 {
             let u: [f32; 2] = rng.random();
-            let w = tri.sample(u);
+            let w = tri.sample_f32(u);
             assert!(w.iter().all(|x| x.is_finite()), "{t:?} {u:?}");
             let wd = d(w);
             assert!((dot(wd, wd).sqrt() - 1.0).abs() < 4e-7, "{t:?} {u:?}");
@@ -228,7 +228,7 @@ fn forward_map_agrees_with_an_f64_inverse_of_arvo() {
             if u[1] < 1e-3 {
                 continue;
             }
-            let r = invert64(&td, d(tri.sample(u)));
+            let r = invert64(&td, d(tri.sample_f32(u)));
             let (a0, a1) = (
                 (r[0] - f64::from(u[0])).abs(),
                 (r[1] - f64::from(u[1])).abs(),
@@ -287,7 +287,7 @@ fn uniform_in_solid_angle_over_geodesic_cells() {
             let mut areas = vec![0.0f64; cells];
             for _ in 0..n {
                 let u: [f32; 2] = rng.random();
-                let (i, cell) = geodesic_cell(td, d(tri.sample(u)), k).unwrap();
+                let (i, cell) = geodesic_cell(td, d(tri.sample_f32(u)), k).unwrap();
                 counts[i] += 1;
                 areas[i] = area64(cell[0], cell[1], cell[2]);
             }
@@ -410,15 +410,15 @@ fn non_finite_zero_and_degenerate_inputs_have_defined_answers() {
         let tri = SphericalTriangle::new([t[0], t[1], t[2]]).unwrap();
         assert!(tri.solid_angle() < 1e-7);
         for u in [[0.0, 0.0], [0.3, 0.9], [0.999, 0.5], [f32::NAN, 2.0]] {
-            let w = tri.sample(u);
+            let w = tri.sample_f32(u);
             assert!(w.iter().all(|c| c.is_finite()), "{t:?} {u:?} {w:?}");
-            assert!(tri.invert(w).iter().all(|c| (0.0..1.0).contains(c)));
+            assert!(tri.invert_f32(w).iter().all(|c| (0.0..1.0).contains(c)));
             assert!(tri.pdf(w).is_finite());
         }
     }
     let tri = SphericalTriangle::new([x, y, [0.0, 0.0, 1.0]]).unwrap();
-    assert_eq!(tri.invert([0.0; 3]), [0.0, 0.0]);
-    assert_eq!(tri.invert([f32::NAN; 3]), [0.0, 0.0]);
+    assert_eq!(tri.invert_f32([0.0; 3]), [0.0, 0.0]);
+    assert_eq!(tri.invert_f32([f32::NAN; 3]), [0.0, 0.0]);
     assert_eq!(tri.pdf([0.0; 3]), tri.pdf([0.0; 3]));
 }
 
@@ -432,7 +432,7 @@ proptest! {
         s: u32,
     ) {
         if let Ok(tri) = SphericalTriangle::new([t[0], t[1], t[2]]) {
-            let w = tri.sample(u);
+            let w = tri.sample_f32(u);
             prop_assert!(w.iter().all(|c| c.is_finite()));
             let l = dot(d(w), d(w)).sqrt();
             prop_assert!((l - 1.0).abs() < 1e-6);
@@ -444,7 +444,7 @@ proptest! {
             }
             let w2 = tri.sample_basu_owen(s);
             prop_assert!(w2.iter().all(|c| c.is_finite()));
-            prop_assert!(tri.invert(w).iter().all(|c| (0.0..1.0).contains(c)));
+            prop_assert!(tri.invert_f32(w).iter().all(|c| (0.0..1.0).contains(c)));
             prop_assert!(tri.pdf(w).is_finite() && tri.pdf(w) >= 0.0);
         }
     }
@@ -461,8 +461,8 @@ fn round_trip_within_tolerance() {
         let td = unit_vertices(&tri);
         for _ in 0..2_000 {
             let u: [f32; 2] = rng.random();
-            let w = tri.sample(u);
-            let back = tri.sample(tri.invert(w));
+            let w = tri.sample_f32(u);
+            let back = tri.sample_f32(tri.invert_f32(w));
             let e = dot(sub(d(back), d(w)), sub(d(back), d(w))).sqrt();
             // Near a hemisphere the arc ac passes close to -b, where every great circle
             // from b meets: there w moves ~1/(2π - Ω) times faster than c' (module docs).
@@ -476,7 +476,7 @@ fn round_trip_within_tolerance() {
             let tol = 1e-5 + 3e-6 / (2.0 * std::f64::consts::PI - omega) + 1e-7 * l2 / omega;
             assert!(e < tol, "{t:?} {u:?}: {e:e}");
             if tri.solid_angle() > 0.1 && tri.solid_angle() < 6.0 && u[1] > 1e-3 {
-                let v = tri.invert(w);
+                let v = tri.invert_f32(w);
                 assert!(
                     (v[0] - u[0]).abs() < 1e-3 && (v[1] - u[1]).abs() < 1e-3,
                     "{t:?} {u:?} {v:?}"
@@ -484,6 +484,111 @@ fn round_trip_within_tolerance() {
             }
         }
     }
+}
+
+/// `u / 2^32` in `f64` (exact).
+fn unit64(u: u32) -> f64 {
+    f64::from(u) / 4_294_967_296.0
+}
+
+/// The `u32` forms against the `f32` forms they sit beside: `sample(u)` is
+/// `sample_f32(u / 2^32)` bit for bit wherever `u / 2^32` is an `f32` (every multiple of
+/// `2^8`, every `u < 2^24`), on both paths of every triangle family; `invert(w)` is
+/// `⌊x·2^32⌋` of the `f64` inverse `x` that `invert_f32` rounds down to `f32`, so it lies
+/// in `[s, s + 2^8]` for `s = sample_from_f32(invert_f32(w))`.
+#[test]
+fn u32_forms_are_the_f32_forms_on_shared_values() {
+    use trisample::sample_from_f32;
+    let mut rng = common::rng(40);
+    let exact = |u: [u32; 2]| u.map(|x| x as f32 / 4_294_967_296.0);
+    let extra = [
+        [[1.0f32, 0.0, 0.0], [1.0, 1e-4, 0.0], [1.0, 0.0, 1e-4]], // planar fallback
+        [[1.0, 0.0, 0.0], [-0.5, 0.866, 0.0], [-0.5, -0.866, 1e-6]], // near a hemisphere
+        [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],     // antipodal, degenerate
+    ];
+    let mut checked = 0;
+    for t in triangles().into_iter().chain(extra) {
+        for tri in [
+            SphericalTriangle::new(t).unwrap(),
+            SphericalTriangle::new_precise(t).unwrap(),
+        ] {
+            let mut edge = vec![[0, 0], [0, 0xffff_ff00], [0xffff_ff00; 2], [1, 255]];
+            edge.extend((0..500).map(|_| rng.random::<[u32; 2]>()));
+            for k in edge {
+                let on_grid = k.map(|x| x & !0xff);
+                assert_eq!(
+                    tri.sample(on_grid),
+                    tri.sample_f32(exact(on_grid)),
+                    "{t:?} {k:?}"
+                );
+                let small = k.map(|x| x >> 8);
+                assert_eq!(
+                    tri.sample(small),
+                    tri.sample_f32(exact(small)),
+                    "{t:?} {k:?}"
+                );
+                let w = tri.sample(k);
+                let (inv, s) = (tri.invert(w), tri.invert_f32(w).map(sample_from_f32));
+                for i in 0..2 {
+                    assert!(
+                        inv[i] >= s[i] && inv[i] - s[i] <= 256,
+                        "{t:?} {k:?} {inv:?} {s:?}"
+                    );
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 50_000, "{checked}");
+}
+
+/// The `u32` forms against the independent `f64` inverse of Arvo's construction, and
+/// their round trip: on triangles of 0.1–6 sr, `invert(sample(u))` is within `2^-16`
+/// of `u` (as fractions, `u1 > 2^-10`), and `sample(invert(w))` within the direction
+/// tolerance of `round_trip_within_tolerance`.
+#[test]
+fn u32_forms_round_trip_against_an_f64_inverse() {
+    let mut rng = common::rng(41);
+    let (mut worst_ref, mut worst_trip) = (0.0f64, 0u32);
+    for (t, tri) in both_constructors(triangles()) {
+        let td = unit_vertices(&tri);
+        let omega = area64(td[0], td[1], td[2]);
+        let well = (0.1..6.0).contains(&tri.solid_angle());
+        for _ in 0..2_000 {
+            let u: [u32; 2] = rng.random();
+            let w = tri.sample(u);
+            if !tri.uses_planar_fallback() && u[1] >= 1 << 22 {
+                // As forward_map_agrees_with_an_f64_inverse_of_arvo.
+                let omega32 = f64::from(tri.solid_angle());
+                let tol = 5e-4 + 2e-6 / omega32 + 1e-6 / (2.0 * std::f64::consts::PI - omega32);
+                let r = invert64(&td, d(w));
+                let e = (r[0] - unit64(u[0])).abs().max((r[1] - unit64(u[1])).abs());
+                assert!(e < tol, "{t:?} {u:?}: {e:e} (tol {tol:e})");
+                if well {
+                    worst_ref = worst_ref.max(e);
+                }
+            }
+            let v = tri.invert(w);
+            if well && u[1] >= 1 << 22 {
+                let e = v[0].abs_diff(u[0]).max(v[1].abs_diff(u[1]));
+                assert!(e < 1 << 16, "{t:?} {u:?} {v:?}");
+                worst_trip = worst_trip.max(e);
+            }
+            let back = tri.sample(v);
+            let e = dot(sub(d(back), d(w)), sub(d(back), d(w))).sqrt();
+            let l2 = [(0, 1), (1, 2), (2, 0)]
+                .map(|(i, j)| dot(td[i], td[j]).clamp(-1.0, 1.0).acos().powi(2))
+                .iter()
+                .sum::<f64>();
+            let tol = 1e-5 + 3e-6 / (2.0 * std::f64::consts::PI - omega) + 1e-7 * l2 / omega;
+            assert!(e < tol, "{t:?} {u:?}: {e:e}");
+        }
+    }
+    println!(
+        "u32 forms, 0.1 < Ω < 6: max |u - f64 inverse| {worst_ref:.2e}, \
+         max |invert(sample(u)) - u| {worst_trip} (units of 2^-32)"
+    );
+    assert!(worst_ref < 5e-4, "{worst_ref}");
 }
 
 /// Base-4 van der Corput, the slow way (reverse the 16 base-4 digits).
@@ -527,7 +632,7 @@ fn arvo_samples_are_uniform_over_the_spherical_basu_owen_cells() {
             let mut counts = vec![0u64; cells];
             for _ in 0..64 * cells {
                 let u: [f32; 2] = rng.random();
-                counts[(tri.invert_basu_owen(tri.sample(u)) >> (32 - 2 * k)) as usize] += 1;
+                counts[(tri.invert_basu_owen(tri.sample_f32(u)) >> (32 - 2 * k)) as usize] += 1;
             }
             let chi2 = chi_square_equal(&counts);
             let limit = chi_square_quantile((cells - 1) as f64, Z_P001);
@@ -569,9 +674,9 @@ fn report_round_trip_errors() {
         };
         for _ in 0..20_000 {
             let u: [f32; 2] = rng.random();
-            let w = tri.sample(u);
-            let v = tri.invert(w);
-            let w2 = tri.sample(v);
+            let w = tri.sample_f32(u);
+            let v = tri.invert_f32(w);
+            let w2 = tri.sample_f32(v);
             let e = dot(sub(d(w2), d(w)), sub(d(w2), d(w))).sqrt();
             let st = &mut stats[class];
             if u[1] > 1e-3 {
@@ -638,10 +743,15 @@ fn slices_are_the_scalar_map() {
         .iter()
         .map(|&u| [u as f32 / 4.3e9, (u >> 3) as f32 / 5.4e8])
         .collect();
-    tri.sample_slice(&pairs, &mut out).unwrap();
-    assert!(pairs.iter().zip(&out).all(|(&u, &w)| tri.sample(u) == w));
+    tri.sample_f32_slice(&pairs, &mut out).unwrap();
+    assert!(
+        pairs
+            .iter()
+            .zip(&out)
+            .all(|(&u, &w)| tri.sample_f32(u) == w)
+    );
     assert_eq!(
-        tri.sample_slice(&pairs[1..], &mut out),
+        tri.sample_f32_slice(&pairs[1..], &mut out),
         Err(trisample::LengthError {
             needed: 99,
             given: 100
@@ -767,8 +877,8 @@ fn inverse_near_a_hemisphere_matches_an_f64_inverse() {
             for i in 0..400 {
                 let u0 = (i as f32 + 0.5) / 400.0;
                 for u1 in [0.999f32, 0.99999, 1.0f32.next_down()] {
-                    let w = tri.sample([u0, u1]);
-                    let got = tri.invert(w).map(f64::from);
+                    let w = tri.sample_f32([u0, u1]);
+                    let got = tri.invert_f32(w).map(f64::from);
                     let want = invert64(&td, d(w));
                     let e = (got[0] - want[0]).abs();
                     assert!(

@@ -85,13 +85,15 @@ fn parse_direction(line: &str) -> Result<[f32; 3], String> {
 
 /// `u0 u1` u32 pairs per line (read as `f32` by `sample_to_f32`) → `x y z`.
 pub fn map_spherical(t: &SphericalTriangle) -> Result<(), Failure> {
-    for_each_line(|line, out| write_direction(out, t.sample(parse_pair(line)?.map(sample_to_f32))))
+    for_each_line(|line, out| {
+        write_direction(out, t.sample_f32(parse_pair(line)?.map(sample_to_f32)))
+    })
 }
 
 /// `x y z` per line → `u0 u1` as u32 (`sample_from_f32` of the inverse).
 pub fn invert_spherical(t: &SphericalTriangle) -> Result<(), Failure> {
     for_each_line(|line, out| {
-        let [u0, u1] = t.invert(parse_direction(line)?).map(sample_from_f32);
+        let [u0, u1] = t.invert_f32(parse_direction(line)?).map(sample_from_f32);
         writeln!(out, "{u0} {u1}")?;
         Ok(())
     })

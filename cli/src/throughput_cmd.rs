@@ -193,7 +193,8 @@ pub fn run(args: &mut Args<'_>) -> Result<(), Error> {
                 time(&mut || {
                     chunks(count, chunk, |n| {
                         status = status.and(
-                            octant.sample_slice(black_box(&pairs[..n]), black_box(&mut out[..n])),
+                            octant
+                                .sample_f32_slice(black_box(&pairs[..n]), black_box(&mut out[..n])),
                         );
                     });
                 })

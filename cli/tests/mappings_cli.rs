@@ -74,7 +74,7 @@ fn spherical_maps_print_unit_directions_that_parse_back_exactly() {
         let w: Vec<f32> = line.split(' ').map(|x| x.parse().unwrap()).collect();
         assert_eq!(
             w,
-            t.sample([sample_to_f32(u[0]), sample_to_f32(u[1])])
+            t.sample_f32([sample_to_f32(u[0]), sample_to_f32(u[1])])
                 .to_vec()
         );
         dirs.push_str(line);

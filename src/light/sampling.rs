@@ -43,7 +43,7 @@
 //! triangle is [`SphericalTriangle::new`]'s: for a well-conditioned one its solid angle
 //! and samples come from the `f32` fast path (within
 //! [`FAST_PATH_BOUND`](crate::spherical::FAST_PATH_BOUND)). The square
-//! point enters [`SphericalTriangle::sample`] as `f32` (24 bits), so the Basu–Owen
+//! point enters [`SphericalTriangle::sample_f32`] as `f32` (24 bits), so the Basu–Owen
 //! form keeps its cells to about level 11 (4^11 samples per pixel), far beyond a
 //! renderer's sample counts. No allocation, no panic, no `unsafe`.
 //!
@@ -459,7 +459,7 @@ impl TriangleLightSampler {
                 match self.weights {
                     None => omega,
                     Some(w) => {
-                        let u = t.invert(narrow(d)).map(f64::from);
+                        let u = t.invert_f32(narrow(d)).map(f64::from);
                         omega * bilinear_pdf_f64(u, w.map(weight))
                     }
                 }
@@ -508,7 +508,7 @@ impl TriangleLightSampler {
                 (v, bilinear_pdf_f64(v, w))
             }
         };
-        let dir = t.sample(u.map(to_unit_f32));
+        let dir = t.sample_f32(u.map(to_unit_f32));
         let pdf = f64::from(t.pdf(dir)) * warp_pdf;
         let d = unit(widen(dir))?;
         let denom = dot(self.plane, d);

@@ -3,7 +3,7 @@
 //! is computed in `f64` from the `f32` inputs and rounded to `f32` once, at the end.
 
 use super::{Method, SphericalTriangle};
-use crate::sample_format::clamp_unit_f32;
+use crate::sample_format::{clamp_unit_f32, sample_from_f64};
 use crate::vector::{
     V3, add, cross, dot, length, narrow, normalize, scale, sub, tangent_towards, widen,
 };
@@ -38,14 +38,42 @@ fn to_unit_f32(u: f64) -> f32 {
     }
 }
 
+/// `u / 2^32` rounded toward zero to `f32`: exact when `u < 2^24` (at most 24
+/// significant bits) or when the low bits cleared here are zero; never `1.0`.
+fn to_f32_toward_zero(u: u32) -> f32 {
+    // Keep the top 24 significant bits; the scaling by 2^-32 is exact (no underflow).
+    let shift = 8u32.saturating_sub(u.leading_zeros());
+    ((u >> shift) << shift) as f32 * (1.0 / 4_294_967_296.0)
+}
+
 impl SphericalTriangle {
-    /// Arvo's map: a sample `[u0, u1]` in `[0, 1)²` (clamped, NaN to 0) to a unit
-    /// direction in the triangle, uniform in solid angle (density
+    /// Arvo's map: a 0.32 fixed-point sample `u` (the point `u / 2^32` of `[0, 1)²`) to
+    /// a unit direction in the triangle, uniform in solid angle (density
     /// [`pdf`](Self::pdf) = `1/Ω`); tiny, degenerate and near-hemisphere triangles use
     /// the fallbacks of the [module docs](super). Never NaN; inside the triangle to the
     /// bound stated there.
+    ///
+    /// The `f64` path takes `u / 2^32` exactly; the `f32` fast path takes it rounded
+    /// toward zero to `f32` (exact when `u < 2^24` or `u` is a multiple of `2^8`). So
+    /// `sample(u)` equals [`sample_f32`](Self::sample_f32) of `u / 2^32` whenever that
+    /// value is an `f32` (every multiple of `2^8`), and otherwise uses all 32 bits.
     #[must_use]
-    pub fn sample(&self, u: [f32; 2]) -> [f32; 3] {
+    pub fn sample(&self, u: [u32; 2]) -> [f32; 3] {
+        let wide = || u.map(|x| f64::from(x) / 4_294_967_296.0);
+        match self.fast {
+            Some(f) => match f.sample(u.map(to_f32_toward_zero)) {
+                Some(w) => w,
+                None => narrow(Self::precise(self.vertices).sample_f64(wide())),
+            },
+            None => narrow(self.sample_f64(wide())),
+        }
+    }
+
+    /// [`sample`](Self::sample) on a float sample `[u0, u1]` in `[0, 1)²` (clamped, NaN
+    /// to 0), taken as it is: the fast path uses it in `f32`, the `f64` path widens it
+    /// exactly.
+    #[must_use]
+    pub fn sample_f32(&self, u: [f32; 2]) -> [f32; 3] {
         let u = u.map(clamp_unit_f32);
         match self.fast {
             Some(f) => match f.sample(u) {
@@ -108,7 +136,9 @@ impl SphericalTriangle {
     }
 
     /// The inverse of [`sample`](Self::sample): a direction `w` (any non-zero length) to
-    /// the sample `[u0, u1]` in `[0, 1)²` that maps to it.
+    /// the 0.32 fixed-point sample that maps to it, `⌊u · 2^32⌋` of the inverse `u`
+    /// computed in `f64` (the same `u` that [`invert_f32`](Self::invert_f32) rounds down
+    /// to `f32`).
     ///
     /// For directions outside the triangle the result is that of the nearest point of
     /// the arc structure, clamped into `[0, 1)²`. A zero or non-finite `w`, and
@@ -121,7 +151,17 @@ impl SphericalTriangle {
     /// build the triangle with `new_precise` when it is inverted more often than it is
     /// sampled.
     #[must_use]
-    pub fn invert(&self, w: [f32; 3]) -> [f32; 2] {
+    pub fn invert(&self, w: [f32; 3]) -> [u32; 2] {
+        // ⌊u·2^32⌋ from ⌊u·2^64⌋: the high word.
+        self.invert_f64(w)
+            .map(|u| (sample_from_f64(u) >> 32) as u32)
+    }
+
+    /// [`invert`](Self::invert) as a float sample in `[0, 1)²`: the `f64` inverse rounded
+    /// down to `f32` (so never `1.0`), the inverse of [`sample_f32`](Self::sample_f32).
+    /// Same edge cases and cost as [`invert`](Self::invert).
+    #[must_use]
+    pub fn invert_f32(&self, w: [f32; 3]) -> [f32; 2] {
         self.invert_f64(w).map(to_unit_f32)
     }
 

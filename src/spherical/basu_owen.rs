@@ -46,10 +46,22 @@ impl SphericalTriangle {
     /// [`LengthError`] when the lengths differ; `out` is then left untouched.
     pub fn sample_slice(
         &self,
-        samples: &[[f32; 2]],
+        samples: &[[u32; 2]],
         out: &mut [[f32; 3]],
     ) -> Result<(), LengthError> {
         map_slice(samples, out, |u| self.sample(u))
+    }
+
+    /// [`sample_f32`](Self::sample_f32) over a slice: `out[i] = self.sample_f32(samples[i])`.
+    ///
+    /// # Errors
+    /// [`LengthError`] when the lengths differ; `out` is then left untouched.
+    pub fn sample_f32_slice(
+        &self,
+        samples: &[[f32; 2]],
+        out: &mut [[f32; 3]],
+    ) -> Result<(), LengthError> {
+        map_slice(samples, out, |u| self.sample_f32(u))
     }
 
     /// [`sample_basu_owen`](Self::sample_basu_owen) over a slice.

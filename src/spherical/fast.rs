@@ -351,7 +351,7 @@ mod tests {
                 assert_eq!(p, reference);
                 for u in [[0.5, 0.5], [0.25, 0.75], [0.0, 0.0]] {
                     let want = reference.sample_f64(u.map(f64::from));
-                    let got = p.sample(u);
+                    let got = p.sample_f32(u);
                     let d = sub(widen(got), want);
                     assert!(libm::sqrt(dot(d, d)) < 1e-7, "{v:?} {u:?}");
                 }

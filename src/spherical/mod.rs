@@ -7,7 +7,8 @@
 //! |---|---|
 //! | [`SphericalTriangle::new`] | three directions (any length) → a triangle, or [`SphericalTriangleError`] |
 //! | [`SphericalTriangle::solid_angle`] | Van Oosterom–Strackee, `2·atan2(\|a·(b×c)\|, 1 + a·b + b·c + c·a)` |
-//! | [`SphericalTriangle::sample`] / [`invert`](SphericalTriangle::invert) / [`pdf`](SphericalTriangle::pdf) | Arvo's map `[f32; 2]` ↔ unit direction, density `1/Ω` |
+//! | [`SphericalTriangle::sample`] / [`invert`](SphericalTriangle::invert) / [`pdf`](SphericalTriangle::pdf) | Arvo's map `[u32; 2]` ↔ unit direction, density `1/Ω` |
+//! | [`SphericalTriangle::sample_f32`] / [`invert_f32`](SphericalTriangle::invert_f32) | the same map on `[f32; 2]` samples in `[0, 1)` |
 //! | [`SphericalTriangle::sample_basu_owen`] / [`invert_basu_owen`](SphericalTriangle::invert_basu_owen) | `u32` ↔ unit direction, equal-area Basu–Owen cells |
 //!
 //! # Arvo's map, computed in `f64`
@@ -216,11 +217,12 @@
 //!
 //! # Accuracy of the inverse
 //!
-//! [`invert`](SphericalTriangle::invert) also computes in `f64` and rounds `[u0, u1]`
-//! to `f32` once. Against an independent `f64` inverse of Arvo's construction on the
-//! same `f32` direction, its `u0` is within `2^-23 + 2^-50/(2π - Ω)²` (tested at the
-//! worst points near a hemisphere: `u1` near 1, where `w` lies near the arc `ac` close
-//! to `-b`). Measured: the `f32` rounding (`6·10^-8`) down to `2π - Ω = 10^-4`,
+//! [`invert_f32`](SphericalTriangle::invert_f32) also computes in `f64` and rounds
+//! `[u0, u1]` to `f32` once ([`invert`](SphericalTriangle::invert) floors the same
+//! `f64` values to the 0.32 grid). Against an independent `f64` inverse of Arvo's
+//! construction on the same `f32` direction, its `u0` is within
+//! `2^-23 + 2^-50/(2π - Ω)²` (tested at the worst points near a hemisphere: `u1` near 1,
+//! where `w` lies near the arc `ac` close to `-b`). Measured: the `f32` rounding (`6·10^-8`) down to `2π - Ω = 10^-4`,
 //! `1.2·10^-7` at `10^-5`, `8.7·10^-7` at `10^-6`
 //! (`cargo test --test spherical_mapping inverse_near -- --nocapture`). What remains is
 //! the conditioning of the question itself: an `f32` direction is only known to
@@ -245,11 +247,16 @@
 //! let t = SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])?;
 //! assert!((t.solid_angle() - core::f32::consts::FRAC_PI_2).abs() < 1e-6);
 //! // Arvo's map: a 2-D sample to a unit direction, uniform in solid angle.
-//! let w = t.sample([0.25, 0.5]);
+//! // Samples are 0.32 fixed point, as for the planar maps: [1 << 30, 1 << 31] is (1/4, 1/2).
+//! let w = t.sample([1 << 30, 1 << 31]);
 //! assert!(w.iter().all(|&x| x > 0.0));
 //! assert_eq!(t.pdf(w), 1.0 / t.solid_angle());
 //! let u = t.invert(w);
-//! assert!((u[0] - 0.25).abs() < 1e-5 && (u[1] - 0.5).abs() < 1e-5);
+//! assert!(u[0].abs_diff(1 << 30) < 1 << 16 && u[1].abs_diff(1 << 31) < 1 << 16);
+//! // The f32 façade: the same map on floats in [0, 1) (bit for bit on this sample).
+//! assert_eq!(t.sample_f32([0.25, 0.5]), w);
+//! let v = t.invert_f32(w);
+//! assert!((v[0] - 0.25).abs() < 1e-5 && (v[1] - 0.5).abs() < 1e-5);
 //! // One u32 through the Basu–Owen cells, and back to its level-8 cell.
 //! let d = t.sample_basu_owen(0x1234_5678);
 //! assert_eq!(t.invert_basu_owen(d) >> 16, 0x1234);

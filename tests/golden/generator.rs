@@ -229,7 +229,7 @@ fn spherical_records(
     for u in SPHERICAL_SAMPLES {
         input[9] = u[0].to_bits();
         input[10] = u[1].to_bits();
-        let w = t.sample(u);
+        let w = t.sample_f32(u);
         f(&Record {
             name: sample,
             input: &input[..11],
@@ -239,7 +239,7 @@ fn spherical_records(
         f(&Record {
             name: invert,
             input: &input[..12],
-            output: &t.invert(w).map(f32::to_bits),
+            output: &t.invert_f32(w).map(f32::to_bits),
         });
     }
     for u in [0, 0x8000_0000, 0x1234_5678, u32::MAX] {

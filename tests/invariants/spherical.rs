@@ -163,7 +163,7 @@ pub fn grid_scan(t: &SphericalTriangle, k: u32) -> f64 {
         .chain([0.0, top]);
     for u0 in grid.clone() {
         for u1 in grid.clone() {
-            check(t.sample([u0, u1]), &[u0, u1]);
+            check(t.sample_f32([u0, u1]), &[u0, u1]);
         }
     }
     for i in 0..k * k {
@@ -180,7 +180,8 @@ pub fn grid_scan(t: &SphericalTriangle, k: u32) -> f64 {
 /// vertices, a solid angle in `[0, 2π)` equal to `solid_angle`, and for any samples and
 /// directions: unit directions, never NaN, inside the triangle within the stated
 /// [`containment_bound`] (checked on the given samples and on a [`grid_scan`]), inverses
-/// in `[0, 1)²`, a finite non-negative density (`1/Ω` for Arvo's map and the
+/// in `[0, 1)²` (the `u32` inverse within `2^8` above the `f32` one's fixed-point
+/// value), a finite non-negative density (`1/Ω` for Arvo's map and the
 /// hemisphere fallback, at most `f32::MAX`).
 ///
 /// Both constructors: `new` and `new_precise` (never the fast path; the same triangle
@@ -233,8 +234,12 @@ fn triangle_from(
     let td = vertices.map(|p| unit(d(p)));
     let sign = f64::from(exact_orientation(vertices));
     let bound = containment_bound(&t);
-    let u = u.map(f32::from_bits);
-    let samples = [t.sample(u), t.sample_basu_owen(s)];
+    // The same words as a 0.32 fixed-point sample and as f32 bit patterns.
+    let samples = [
+        t.sample(u),
+        t.sample_f32(u.map(f32::from_bits)),
+        t.sample_basu_owen(s),
+    ];
     for x in samples {
         assert_unit(x, "sample");
         if !degenerate(&t, sign as i32) {
@@ -244,7 +249,8 @@ fn triangle_from(
                 "{x:?} is {o:e} rad outside {vertices:?}, bound {bound:e}"
             );
         }
-        assert_inverse(t.invert(x));
+        assert_inverse(t.invert_f32(x));
+        assert_fixed_inverse(&t, x);
         if !t.uses_planar_fallback() && omega > 0.0 {
             assert_eq!(t.pdf(x), (1.0 / omega).min(f32::MAX));
         }
@@ -252,7 +258,8 @@ fn triangle_from(
     // Under Miri (interpreted f64 libm) a 2 × 2 grid: the same checks, 10x cheaper.
     grid_scan(&t, if cfg!(miri) { 2 } else { 8 });
     let w = w.map(f32::from_bits);
-    assert_inverse(t.invert(w));
+    assert_inverse(t.invert_f32(w));
+    assert_fixed_inverse(&t, w);
     let _ = t.invert_basu_owen(w);
     let p = t.pdf(w);
     assert!(p.is_finite() && p >= 0.0, "pdf({w:?}) = {p}");
@@ -260,6 +267,17 @@ fn triangle_from(
 
 fn assert_inverse(u: [f32; 2]) {
     assert!(u.iter().all(|x| (0.0..1.0).contains(x)), "inverse {u:?}");
+}
+
+/// `invert` is `⌊x·2^32⌋` of the `f64` inverse `x` that `invert_f32` rounds down to
+/// `f32`: within `2^8` above `sample_from_f32` of `invert_f32`.
+fn assert_fixed_inverse(t: &SphericalTriangle, w: [f32; 3]) {
+    let (fixed, float) = (t.invert(w), t.invert_f32(w));
+    let s = float.map(trisample::sample_from_f32);
+    assert!(
+        (0..2).all(|i| fixed[i] >= s[i] && fixed[i] - s[i] <= 256),
+        "invert({w:?}) = {fixed:?}, invert_f32 = {float:?}"
+    );
 }
 
 /// The slice forms on one triangle are the scalar maps, or `LengthError`.
@@ -276,6 +294,14 @@ pub fn slices(v: [[u32; 3]; 3], samples: &[u32], out_len: usize) {
     let fills = [[0.0; 3], [2.0; 3]];
     slices::check(
         &pairs,
+        out_len,
+        fills,
+        |i, o| t.sample_f32_slice(i, o),
+        |u| t.sample_f32(u),
+    );
+    let fixed: Vec<[u32; 2]> = samples.iter().map(|&x| [x, x.rotate_left(16)]).collect();
+    slices::check(
+        &fixed,
         out_len,
         fills,
         |i, o| t.sample_slice(i, o),

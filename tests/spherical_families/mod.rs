@@ -438,14 +438,14 @@ pub fn check(v: [[f32; 3]; 3], us: &[[f32; 2]], stats: &mut Stats) {
     for &u in us {
         let want = arvo_f64(vf, u);
         if same {
-            let d = sub(p.sample(u).map(f64::from), want);
+            let d = sub(p.sample_f32(u).map(f64::from), want);
             let dist = dot(d, d).sqrt();
             assert!(
                 dist <= F64_PATH_SAMPLE_ERROR + F64_SAMPLE_ERROR,
                 "{v:?} at {u:?}: the reference is {dist:e} rad from the f64 path's sample"
             );
         }
-        let d = sub(t.sample(u).map(f64::from), want);
+        let d = sub(t.sample_f32(u).map(f64::from), want);
         let dist = dot(d, d).sqrt();
         let ratio = dist / (FAST_PATH_SAMPLE_BOUND - F64_SAMPLE_ERROR);
         assert!(

@@ -208,9 +208,9 @@ cases! {
     low_distortion_sample_f32_loop, "low_distortion::sample_f32 over a slice (plain loop)", N,
         |i, o| slice_loop(&i.f32_pairs, &mut o.f32x3, low_distortion::sample_f32);
     arvo_sample, "spherical: Arvo's map, SphericalTriangle::sample (scalar)", N,
-        |i, o| scalar(&i.f32_pairs, &mut o.f32x3, |u| i.octant.sample(u));
+        |i, o| scalar(&i.f32_pairs, &mut o.f32x3, |u| i.octant.sample_f32(u));
     arvo_sample_slice, "spherical: SphericalTriangle::sample_slice (Arvo)", N,
-        |i, o| i.octant.sample_slice(&i.f32_pairs, &mut o.f32x3).unwrap();
+        |i, o| i.octant.sample_f32_slice(&i.f32_pairs, &mut o.f32x3).unwrap();
     spherical_basu_owen, "spherical: sample_basu_owen (scalar)", N,
         |i, o| scalar(&i.u32s, &mut o.f32x3, |u| i.octant.sample_basu_owen(u));
     spherical_basu_owen_slice, "spherical: sample_basu_owen_slice", N,

@@ -122,7 +122,7 @@ unsafe fn sample(
     // SAFETY: C contract.
     status((|| unsafe {
         pointers!(t, out)?;
-        put(out, build(t, new)?.sample(u))
+        put(out, build(t, new)?.sample_f32(u))
     })())
 }
 
@@ -137,7 +137,7 @@ unsafe fn invert(
     // SAFETY: C contract.
     status((|| unsafe {
         pointers!(t, w, out)?;
-        put(out, build(t, new)?.invert(get(w)?))
+        put(out, build(t, new)?.invert_f32(get(w)?))
     })())
 }
 
@@ -192,7 +192,7 @@ unsafe fn sample_slice(
         )?;
         let t = build(t, new)?;
         map(u.cast::<[f32; 2]>(), n, out.cast::<[f32; 3]>(), |u| {
-            t.sample(u)
+            t.sample_f32(u)
         })
     })())
 }

@@ -425,13 +425,16 @@ fn exercise() {
             t.hemisphere_deficit(),
             t.uses_f32_fast_path(),
         ));
-        keep(t.sample(any([0.0; 2])));
+        keep(t.sample(any([0u32; 2])));
+        keep(t.sample_f32(any([0.0; 2])));
         keep(t.invert(any([0.0; 3])));
+        keep(t.invert_f32(any([0.0; 3])));
         keep(t.pdf(any([0.0; 3])));
         keep(t.sample_basu_owen(any(0)));
         keep(t.invert_basu_owen(any([0.0; 3])));
         let mut dirs = any([[0.0f32; 3]; 8]);
-        keep(t.sample_slice(any(&[[0.0f32; 2]; 8][..]), any(&mut dirs[..])));
+        keep(t.sample_slice(any(&[[0u32; 2]; 8][..]), any(&mut dirs[..])));
+        keep(t.sample_f32_slice(any(&[[0.0f32; 2]; 8][..]), any(&mut dirs[..])));
         keep(t.sample_basu_owen_slice(any(&samples[..]), any(&mut dirs[..])));
     }
 

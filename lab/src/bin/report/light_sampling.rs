@@ -383,7 +383,7 @@ pub fn run(cfg: &Config, seed: &seed_conditions::Results, out: &Path) -> std::io
                         area_pair(square_root::sample(dims[1][k]).to_f64()),
                         area_pair(basu_owen::sample(u1).to_f64()),
                         sph.as_ref()
-                            .map_or((0.0, 0.0), |t| sph_pair(t.sample(u2), t)),
+                            .map_or((0.0, 0.0), |t| sph_pair(t.sample_f32(u2), t)),
                         sph.as_ref()
                             .map_or((0.0, 0.0), |t| sph_pair(t.sample_basu_owen(u1), t)),
                         dir_pair(from_sample(pbrt.sample(u2))),

@@ -448,7 +448,7 @@ pub const SPH_MAPPINGS: &[SphMapping] = &[
 ];
 
 fn arvo(t: &SphericalTriangle, u: [u32; 2]) -> [f32; 3] {
-    t.sample(u.map(sample_to_f32))
+    t.sample_f32(u.map(sample_to_f32))
 }
 
 /// A spherical sampler fed by a generator of matching dimension.

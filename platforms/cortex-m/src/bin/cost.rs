@@ -73,7 +73,7 @@ fn main() -> ! {
     let octant =
         SphericalTriangle::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]).unwrap();
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(octant.sample(square(u)));
+        black_box(octant.sample_f32(square(u)));
     });
     report("spherical_sample_octant", t);
     let t = ticks(&p.SYST, &mut |u| {
@@ -81,7 +81,7 @@ fn main() -> ! {
     });
     report("spherical_sample_basu_owen_octant", t);
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(octant.invert(direction(u)));
+        black_box(octant.invert_f32(direction(u)));
     });
     report("spherical_invert_octant", t);
     // The same octant on the f64 path (`new_precise`): what `new` gave before the fast
@@ -90,11 +90,11 @@ fn main() -> ! {
         SphericalTriangle::new_precise([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
             .unwrap();
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(precise.sample(square(u)));
+        black_box(precise.sample_f32(square(u)));
     });
     report("spherical_sample_octant_precise", t);
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(precise.invert(direction(u)));
+        black_box(precise.invert_f32(direction(u)));
     });
     report("spherical_invert_octant_precise", t);
     // Issue 16's near-hemisphere finding (2π - Ω = 1.6e-7: Arvo's map in f64).
@@ -105,7 +105,7 @@ fn main() -> ! {
     ])
     .unwrap();
     let t = ticks(&p.SYST, &mut |u| {
-        black_box(near.sample(square(u)));
+        black_box(near.sample_f32(square(u)));
     });
     report("spherical_sample_near_hemisphere", t);
     let t = ticks(&p.SYST, &mut |u| {

@@ -234,7 +234,7 @@ pub extern "C" fn spherical_sample(tri: u32, mode: u32, inp: u32, n: u32, out: u
     if mode & 1 != 0 {
         map(inp, n, out, |[u]| Ok(bits(t.sample_basu_owen(u))))
     } else {
-        map(inp, n, out, |u: [u32; 2]| Ok(bits(t.sample(u.map(f)))))
+        map(inp, n, out, |u: [u32; 2]| Ok(bits(t.sample_f32(u.map(f)))))
     }
 }
 
@@ -251,7 +251,7 @@ pub extern "C" fn spherical_invert(tri: u32, mode: u32, inp: u32, n: u32, out: u
             Ok([t.invert_basu_owen(w.map(f))])
         })
     } else {
-        map(inp, n, out, |w: [u32; 3]| Ok(bits(t.invert(w.map(f)))))
+        map(inp, n, out, |w: [u32; 3]| Ok(bits(t.invert_f32(w.map(f)))))
     }
 }
 
