@@ -62,7 +62,7 @@
 //! left to place the point inside it: about `32 + log4(A_i / A)`, e.g. 22 digits for a
 //! triangle holding a millionth of the area (a 32-bit sample would leave 6).
 //!
-//! [`Mesh::pdf`] is `1 / total area` everywhere on the surface.
+//! [`Mesh::pdf`] is `1 / total area` everywhere on the surface, as an `f32`.
 //!
 //! # Exactly `N` points
 //!
@@ -285,10 +285,15 @@ impl<'a, V: Vertex> Mesh<'a, V> {
         self.total_area
     }
 
-    /// The density of the samples with respect to surface area: `1 / total area`.
+    /// The density of the samples with respect to surface area: `1 / total area`,
+    /// rounded once to `f32` like [`Triangle::pdf`](crate::Triangle::pdf) (capped at
+    /// `f32::MAX`; `0` when the area is beyond `f32`'s range). The area itself stays
+    /// `f64` ([`total_area`](Self::total_area)): it is the sum the area table is built
+    /// from, and a sum of many triangles in `f32` would lose the small ones.
     #[must_use]
-    pub fn pdf(&self) -> f64 {
-        1.0 / self.total_area
+    pub fn pdf(&self) -> f32 {
+        // total_area > 0 and finite (checked in `new`): the quotient is positive.
+        ((1.0 / self.total_area) as f32).min(f32::MAX)
     }
 
     /// The area table as written by [`new`](Self::new): cumulative weights out of

@@ -180,7 +180,7 @@ fn generators_refuse_overflow_capacity_and_bad_sizes() {
     use trisample::generators::radical_inverse::VanDerCorput4;
     use trisample::generators::random::Pcg32;
     use trisample::generators::stratified::Stratified2d;
-    use trisample::generators::{Generator, GeneratorError, Sequence};
+    use trisample::generators::{GeneratorError, IteratorExt, Sequence};
     let seq = VanDerCorput4::new();
     // A range past u32::MAX: IndexOverflow, nothing written.
     let mut out = [7u32; 3];

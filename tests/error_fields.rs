@@ -10,7 +10,7 @@ use trisample::generators::radical_inverse::VanDerCorput4;
 use trisample::generators::random::Pcg32;
 use trisample::generators::sobol::Sobol02;
 use trisample::generators::stratified::{Random1d, Stratified2d};
-use trisample::generators::{Generator, GeneratorError, Sequence};
+use trisample::generators::{GeneratorError, IteratorExt, Sequence};
 use trisample::mesh::{self, Mesh};
 use trisample::spherical::SphericalTriangle;
 use trisample::{

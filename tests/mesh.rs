@@ -96,8 +96,9 @@ fn every_triangle_gets_its_share_of_a_van_der_corput_block_within_one() {
     let areas: Vec<f64> = idx.iter().map(|&t| area_f64(corners(&pos, t))).collect();
     let total: f64 = areas.iter().sum();
     assert!((m.total_area() - total).abs() <= total * 1e-12);
-    // pdf integrates to one over the surface.
-    assert!((areas.iter().map(|a| a * m.pdf()).sum::<f64>() - 1.0).abs() < 1e-12);
+    // pdf integrates to one over the surface (to f32's rounding of 1 / total).
+    let pdf = f64::from(m.pdf());
+    assert!((areas.iter().map(|a| a * pdf).sum::<f64>() - 1.0).abs() < 1e-7);
     let mut rng = common::rng(3);
     for k in [2u32, 4, 6, 8] {
         let n = 1u32 << (2 * k);

@@ -5,8 +5,8 @@
 //! toroidally shifted, a (0, 2)-net on the torus at every power-of-two prefix.
 
 use trisample::LengthError;
-use trisample::generators::Generator as _;
 use trisample::generators::GeneratorError;
+use trisample::generators::IteratorExt as _;
 use trisample::generators::Sequence as _;
 use trisample::generators::blue_noise::blue_noise_offset;
 use trisample::generators::pmj::{self, PmjError, Variant};

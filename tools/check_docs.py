@@ -86,6 +86,9 @@ OLD_NAMES = [
     (r"\bradical_inverse::invert_van_der_corput_base[24]\b",
      "`invert_van_der_corput_base2/4` (each `van_der_corput_base*` is its own inverse)"),
     (r"\bMapping::NAME\b", "`Mapping::NAME` (removed)"),
+    (r"\bSequence::Point\b|\bSequence<Point\b", "`Sequence::Point` (now `Sequence::Sample`)"),
+    (r"\bgenerators::Generator\b|\bGenerator::(fill|collect_heapless)\b|`Generator`",
+     "the `Generator` trait (now `generators::IteratorExt`)"),
 ]
 
 # A hard-coded docs.rs link to one of the crate's pages (the bare crate URL is fine).

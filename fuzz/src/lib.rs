@@ -209,7 +209,7 @@ pub enum Generators {
     CollectHeapless(Vec<u32>),
     BlueNoise(u32, u32, u32, u32, u8),
     RotatedLattice(u32),
-    /// `Generator::fill` / `collect_heapless` (the shape every generator shares).
+    /// `IteratorExt::fill` / `collect_heapless` (the shape every generator shares).
     Shape(u32, u8, u8),
 }
 

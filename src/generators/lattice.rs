@@ -423,7 +423,7 @@ mod tests {
         RotatedLattice::points_into(&mut out).unwrap();
         let it: Vec<Barycentric> = RotatedLattice::new(77).unwrap().collect();
         assert_eq!(out[..], it[..]);
-        use crate::generators::Generator;
+        use crate::generators::IteratorExt;
         let v = RotatedLattice::new(77).unwrap().collect_heapless::<77>();
         assert_eq!(v.unwrap()[..], it[..]);
         assert_eq!(

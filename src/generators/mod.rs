@@ -5,8 +5,9 @@
 //!
 //! Three shapes of generator share one set of adapters:
 //! - **Indexed sequences** ([`Sequence`]: [`radical_inverse::VanDerCorput2`],
-//!   [`radical_inverse::VanDerCorput4`], [`sobol::Sobol02`]): point `i` is a pure
-//!   function of the 32-bit index `i`, so they have [`Sequence::iter_from`],
+//!   [`radical_inverse::VanDerCorput4`], [`sobol::Sobol02`]): point `i` (a
+//!   [`Sequence::Sample`], the [`Mapping::Sample`](crate::Mapping::Sample) it feeds) is
+//!   a pure function of the 32-bit index `i`, so they have [`Sequence::iter_from`],
 //!   [`Sequence::points_from`] (a range) and [`Sequence::points_at`] (given indices).
 //! - **Point sets of a given size** ([`stratified::Stratified1d`],
 //!   [`stratified::Stratified2d`], [`lattice::RotatedLattice`], [`pmj`]): the count is
@@ -16,7 +17,7 @@
 //!   random samples from [`random::Pcg32`].
 //!
 //! **One shape for all of them:** construct, then use it as an `Iterator`, and through
-//! the [`Generator`] trait (implemented for every iterator) `fill(&mut out)?` writes the
+//! the [`IteratorExt`] trait (implemented for every iterator) `fill(&mut out)?` writes the
 //! next points into a caller's buffer and `collect_heapless::<N>()?` gathers them into a
 //! `heapless::Vec` whose capacity is in its type. `fill` means only that; the other
 //! ways to write points are named for what they do (`points_from`, `points_at`,
@@ -24,7 +25,7 @@
 //! [`pmj::PmjError`]), which convert into the crate's [`Error`](crate::Error).
 //!
 //! ```
-//! use trisample::generators::Generator;
+//! use trisample::generators::IteratorExt;
 //! use trisample::generators::radical_inverse::VanDerCorput4;
 //! use trisample::generators::random::Pcg32;
 //! use trisample::generators::stratified::{Random1d, Stratified2d};
@@ -68,7 +69,7 @@ pub enum GeneratorError {
     /// `indices` and `out` of [`Sequence::points_at`]), or a container's capacity is
     /// below the number of points.
     Length(LengthError),
-    /// The generator ended before the buffer was full: [`Generator::fill`] on a finite
+    /// The generator ended before the buffer was full: [`IteratorExt::fill`] on a finite
     /// set or a sequence near its last index. The first `produced` elements hold the
     /// points it did yield.
     Ended {
@@ -98,14 +99,19 @@ impl core::error::Error for GeneratorError {}
 
 /// A sequence whose point `i` is a pure function of the 32-bit index `i`.
 ///
+/// Each point is a sample for a mapping: [`Sequence::Sample`] is the
+/// [`Mapping::Sample`](crate::Mapping::Sample) of the mappings it feeds (`u32` for
+/// [`BasuOwen`](crate::BasuOwen), `[u32; 2]` for [`SquareRoot`](crate::SquareRoot) and
+/// [`LowDistortion`](crate::LowDistortion)).
+///
 /// Indices are `u32`: a sequence has exactly `2^32` points. The adapters never wrap
 /// silently: a range that would run past `u32::MAX` is an [`GeneratorError::IndexOverflow`].
 pub trait Sequence: Copy {
-    /// One point: `u32` for 1-D sequences, `[u32; 2]` for 2-D ones.
-    type Point: Copy;
+    /// One sample: `u32` for 1-D sequences, `[u32; 2]` for 2-D ones.
+    type Sample: Copy;
 
     /// The point with index `index`.
-    fn point(&self, index: u32) -> Self::Point;
+    fn point(&self, index: u32) -> Self::Sample;
 
     /// The points `start, start + 1, ..., u32::MAX`, in order.
     fn iter_from(&self, start: u32) -> SequenceIter<Self> {
@@ -117,12 +123,12 @@ pub trait Sequence: Copy {
     }
 
     /// Writes the points `start .. start + out.len()` into `out` (the range form of
-    /// [`points_at`](Self::points_at); [`Generator::fill`] is the iterator form).
+    /// [`points_at`](Self::points_at); [`IteratorExt::fill`] is the iterator form).
     ///
     /// # Errors
     /// [`GeneratorError::IndexOverflow`] (writing nothing) if the range runs past
     /// `u32::MAX`.
-    fn points_from(&self, start: u32, out: &mut [Self::Point]) -> Result<(), GeneratorError> {
+    fn points_from(&self, start: u32, out: &mut [Self::Sample]) -> Result<(), GeneratorError> {
         let len = u64::try_from(out.len()).map_err(|_| GeneratorError::IndexOverflow)?;
         if u64::from(start) + len > 1 << 32 {
             return Err(GeneratorError::IndexOverflow);
@@ -134,7 +140,7 @@ pub trait Sequence: Copy {
     }
 
     /// `out[k] = self.point(indices[k])`, or [`LengthError`] (writing nothing).
-    fn points_at(&self, indices: &[u32], out: &mut [Self::Point]) -> Result<(), LengthError> {
+    fn points_at(&self, indices: &[u32], out: &mut [Self::Sample]) -> Result<(), LengthError> {
         crate::batch::map_slice(indices, out, |i| self.point(i))
     }
 }
@@ -149,10 +155,10 @@ pub struct SequenceIter<S> {
 }
 
 impl<S: Sequence> Iterator for SequenceIter<S> {
-    type Item = S::Point;
+    type Item = S::Sample;
 
     #[inline]
-    fn next(&mut self) -> Option<S::Point> {
+    fn next(&mut self) -> Option<S::Sample> {
         if self.next >= self.end {
             return None;
         }
@@ -170,9 +176,11 @@ impl<S: Sequence> Iterator for SequenceIter<S> {
     }
 }
 
-/// What every generator can do, written once for every iterator: fill a caller's buffer
-/// and collect into a `heapless::Vec` (see the [module docs](self)).
-pub trait Generator: Iterator + Sized {
+/// An extension of [`Iterator`], implemented for every iterator: what every generator
+/// can do, written once (fill a caller's buffer, collect into a `heapless::Vec`; see
+/// the [module docs](self)). Bring it into scope with
+/// `use trisample::generators::IteratorExt as _;`.
+pub trait IteratorExt: Iterator + Sized {
     /// Writes the next `out.len()` points into `out`.
     ///
     /// # Errors
@@ -199,9 +207,9 @@ pub trait Generator: Iterator + Sized {
     }
 }
 
-impl<I: Iterator> Generator for I {}
+impl<I: Iterator> IteratorExt for I {}
 
-/// Collects an iterator into a `heapless::Vec` of capacity `N` ([`Generator::collect_heapless`]).
+/// Collects an iterator into a `heapless::Vec` of capacity `N` ([`IteratorExt::collect_heapless`]).
 fn collect_heapless<T, const N: usize>(
     items: impl IntoIterator<Item = T>,
 ) -> Result<heapless::Vec<T, N>, GeneratorError> {

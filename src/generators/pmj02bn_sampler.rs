@@ -22,11 +22,11 @@
 //!   der Corput with a Cranley–Patterson rotation by `δ / spp`, the input Pharr's note
 //!   feeds [`basu_owen`](crate::basu_owen).
 //!
-//! Both forms are iterators, so [`Generator::fill`](super::Generator::fill) and
-//! [`collect_heapless`](super::Generator::collect_heapless) apply.
+//! Both forms are iterators, so [`IteratorExt::fill`](super::IteratorExt::fill) and
+//! [`collect_heapless`](super::IteratorExt::collect_heapless) apply.
 //!
 //! ```
-//! use trisample::generators::Generator;
+//! use trisample::generators::IteratorExt;
 //! use trisample::generators::pmj02bn_sampler::Pmj02BnSampler;
 //! use trisample::generators::pmj::{self, Variant};
 //!

@@ -106,7 +106,7 @@ macro_rules! van_der_corput_sequence {
         }
 
         impl Sequence for $name {
-            type Point = u32;
+            type Sample = u32;
 
             #[inline]
             fn point(&self, index: u32) -> u32 {
@@ -240,7 +240,7 @@ mod tests {
             Err(crate::generators::GeneratorError::IndexOverflow)
         );
         assert_eq!(s.iter_from(u32::MAX - 2).count(), 3);
-        use crate::generators::{Generator, GeneratorError};
+        use crate::generators::{GeneratorError, IteratorExt};
         let v = s.iter_from(0).take(16).collect_heapless::<16>().unwrap();
         assert!(
             v.iter()

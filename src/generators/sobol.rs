@@ -99,7 +99,7 @@ impl Sobol02 {
 }
 
 impl Sequence for Sobol02 {
-    type Point = [u32; 2];
+    type Sample = [u32; 2];
 
     #[inline]
     fn point(&self, index: u32) -> [u32; 2] {

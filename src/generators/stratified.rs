@@ -176,7 +176,7 @@ impl Iterator for Stratified2d {
 }
 
 /// Independent uniform 1-D samples: the raw outputs of a [`Pcg32`] (endless; fill a
-/// buffer with [`Generator::fill`](super::Generator::fill), which never fails here).
+/// buffer with [`IteratorExt::fill`](super::IteratorExt::fill), which never fails here).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Random1d(pub Pcg32);
 
@@ -189,7 +189,7 @@ impl Iterator for Random1d {
 }
 
 /// Independent uniform 2-D samples: consecutive pairs of [`Pcg32`] outputs (endless;
-/// [`Generator::fill`](super::Generator::fill) fills a buffer).
+/// [`IteratorExt::fill`](super::IteratorExt::fill) fills a buffer).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Random2d(pub Pcg32);
 
@@ -205,7 +205,7 @@ impl Iterator for Random2d {
 mod tests {
     extern crate std;
     use super::*;
-    use crate::generators::Generator;
+    use crate::generators::IteratorExt;
 
     use std::vec::Vec;
 

@@ -4,7 +4,7 @@ use trisample::LengthError;
 use trisample::generators::pmj::{self, PmjError, Variant};
 use trisample::generators::random::{Pcg32, hash32, hash32_pair};
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
-use trisample::generators::{Generator, GeneratorError};
+use trisample::generators::{GeneratorError, IteratorExt};
 
 /// PCG32 on any seed and stream: clones replay the same stream, the iterator is
 /// `next_u32`, `from_seed` is stream `0xda3e39cb94b95bdb`, and `next_below(bound)` is
@@ -326,7 +326,7 @@ pub fn lattice(count: u32) {
     assert_eq!(out, points);
 }
 
-/// `Generator::fill` and `Generator::collect_heapless` on any generator (here a
+/// `IteratorExt::fill` and `IteratorExt::collect_heapless` on any generator (here a
 /// stratified set of `count` points): `fill` is `Ok` exactly when the buffer is no
 /// longer than what is left, and writes the iterator's points in order (the ones it
 /// had on error); `collect_heapless::<8>` is `Ok` with every point iff `count ≤ 8`.

@@ -56,7 +56,7 @@ fn check_prepared<V: Vertex + PartialEq + core::fmt::Debug + Default>(
     assert!(table.windows(2).all(|w| w[0] <= w[1]), "{table:?}");
     assert_eq!(table[t - 1], 1 << 63);
     assert!(m.total_area() > 0.0 && m.total_area().is_finite());
-    assert_eq!(m.pdf(), 1.0 / m.total_area());
+    assert_eq!(m.pdf(), ((1.0 / m.total_area()) as f32).min(f32::MAX));
     for i in 0..t {
         let start = if i == 0 { 0 } else { table[i - 1] };
         assert_eq!(m.weight(i), table[i] - start);

@@ -10,7 +10,7 @@ use trisample::generators::scramble::{
     Randomization, cranley_patterson, digit_xor, owen_base2, owen_base4,
 };
 use trisample::generators::sobol::{Sobol02, sobol_dimension1, sobol02};
-use trisample::generators::{Generator, GeneratorError, Sequence};
+use trisample::generators::{GeneratorError, IteratorExt, Sequence};
 
 /// The radical inverse in base `2^digit_bits` the slow way: peel digits off `i`.
 fn radical_inverse_plain(mut i: u32, digit_bits: u32) -> u32 {
@@ -134,7 +134,7 @@ pub fn sobol_net(block: u32, m: u32, randomization: Randomization) {
 /// the end; `first::<8>` is `CapacityExceeded` past 8.
 pub fn sequence<S: Sequence>(seq: S, start: u32, len: usize, indices: &[u32], out_len: usize)
 where
-    S::Point: PartialEq + core::fmt::Debug,
+    S::Sample: PartialEq + core::fmt::Debug,
 {
     let len = len % 64;
     let sentinel = seq.point(start.wrapping_sub(1));

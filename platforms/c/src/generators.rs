@@ -76,7 +76,7 @@ fn to_c(r: Randomization) -> trisample_randomization {
 ///
 /// # Safety
 /// `out` is NULL or points to `n` writable points.
-unsafe fn fill<S: Sequence>(seq: S, start: u32, out: *mut S::Point, n: usize) -> Status {
+unsafe fn fill<S: Sequence>(seq: S, start: u32, out: *mut S::Sample, n: usize) -> Status {
     // SAFETY: C contract; there is no input buffer to overlap.
     let out = unsafe { slice_mut(out, n, &[] as &[u8]) }?;
     let len = u64::try_from(n).map_err(|_| TRISAMPLE_ERROR_INDEX_OVERFLOW)?;

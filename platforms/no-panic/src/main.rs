@@ -37,7 +37,7 @@ use trisample::generators::scramble::{
 };
 use trisample::generators::sobol::{Sobol02, sobol_dimension1, sobol02};
 use trisample::generators::stratified::{Random1d, Random2d, Stratified1d, Stratified2d};
-use trisample::generators::{Generator, Sequence};
+use trisample::generators::{IteratorExt, Sequence};
 use trisample::light_choice::{LightGeometry, TwoDimensionalSamples};
 use trisample::light_sampling::{
     TriangleLightSampler, bilinear_pdf, invert_bilinear, sample_bilinear,

@@ -271,7 +271,7 @@ fn randomization(kind: &str, parameter: u32) -> PyResult<Randomization> {
 fn sequence<S>(py: Python<'_>, s: S, start: u32, out: &mut [u32], w: usize) -> PyResult<()>
 where
     S: Sequence + Sync,
-    S::Point: Into<Words>,
+    S::Sample: Into<Words>,
 {
     let n = out.len() / w;
     if !out.len().is_multiple_of(w) || u64::from(start) + n as u64 > 1 << 32 {

@@ -7,7 +7,7 @@
 //! is one line to add.
 
 use trisample::Barycentric;
-use trisample::generators::Generator as _;
+use trisample::generators::IteratorExt as _;
 use trisample::generators::blue_noise::{blue_noise_offset, white_noise_offset};
 use trisample::generators::pmj::{self, Variant};
 use trisample::generators::radical_inverse::{VanDerCorput2, VanDerCorput4};
@@ -213,7 +213,7 @@ pub const GENERATORS: &[Generator] = &[
     },
 ];
 
-fn sequence<S: Sequence>(s: S, n: usize, out: &mut Vec<S::Point>) {
+fn sequence<S: Sequence>(s: S, n: usize, out: &mut Vec<S::Sample>) {
     out.clear();
     out.extend(s.iter_from(0).take(n));
 }

@@ -41,7 +41,7 @@ use crate::seed_output;
 use std::path::Path;
 use std::time::Instant;
 use trisample::Triangle;
-use trisample::generators::Generator as _;
+use trisample::generators::IteratorExt as _;
 use trisample::generators::pmj::{self, Variant};
 use trisample::generators::pmj02bn_sampler::{Pmj02BnSampler, permutation_element};
 use trisample::generators::random::hash32_pair;
