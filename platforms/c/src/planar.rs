@@ -3,8 +3,8 @@
 
 use core::ffi::c_int;
 
-use trisample::{basu_owen, low_distortion, square_root};
 use trisample::{Barycentric, Barycentric64};
+use trisample::{basu_owen, low_distortion, square_root};
 
 use crate::trisample_status::TRISAMPLE_ERROR_NOT_A_POINT;
 use crate::{Arg, Status, checks, get, map, pointers, put, slice, status, trisample_status};

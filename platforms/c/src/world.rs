@@ -4,8 +4,8 @@
 
 use core::ffi::c_int;
 
-use trisample::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
 use trisample::{Barycentric, FixedTriangle, Triangle};
+use trisample::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
 
 use crate::planar::{point, point_64};
 use crate::trisample_status::TRISAMPLE_ERROR_NON_FINITE;

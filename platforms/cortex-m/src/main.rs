@@ -25,8 +25,8 @@ const GOLDEN: &str = include_str!("../../../tests/golden/vectors.txt");
 /// The mappings as stand-alone symbols: one line per function measured by the size
 /// report (`probe_<module>_<function>`).
 mod probes {
-    use trisample::{low_distortion, square_root};
     use trisample::{Barycentric, Barycentric64, basu_owen};
+    use trisample::{low_distortion, square_root};
 
     macro_rules! probes {
         ($($name:ident: $f:path, $in:ty = $example:expr => $out:ty;)*) => {

@@ -44,11 +44,11 @@ use trisample::light_sampling::{
 };
 use trisample::mesh::{self, Mesh, MeshError};
 use trisample::spherical::SphericalTriangle;
-use trisample::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
 use trisample::{
     Barycentric, Barycentric64, basu_owen, bits, low_distortion, sample_from_f32, sample_from_f64,
     sample_to_f32, square_root, vertices,
 };
+use trisample::{BasuOwen, BasuOwen64, LowDistortion, SquareRoot};
 use trisample::{Error, FixedTriangle, Triangle, TriangleError};
 
 /// An input the optimiser knows nothing about.

@@ -13,8 +13,8 @@ use trisample::generators::random::Pcg32;
 use trisample::generators::scramble::Randomization;
 use trisample::generators::sobol::Sobol02;
 use trisample::spherical::{SphericalTriangle, SphericalTriangleError};
-use trisample::{BasuOwen, LowDistortion, SquareRoot};
 use trisample::{Barycentric64, Triangle, basu_owen, low_distortion, square_root};
+use trisample::{BasuOwen, LowDistortion, SquareRoot};
 
 fn f(w: u32) -> f32 {
     f32::from_bits(w)
