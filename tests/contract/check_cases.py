@@ -229,8 +229,16 @@ def light_strategy_of(v):
     return ("spherical" if MIN_SPHERICAL <= omega <= MAX_SPHERICAL else "area", omega)
 
 
+def light_is_finite(v):
+    """A light is a `Triangle<3>`: `Triangle::new` refuses a NaN or infinite vertex."""
+    return all(math.isfinite(x) for x in v[:9])
+
+
 def light_strategy(args):
-    return ("choice", light_strategy_of([f32(t) for t in args])[0])
+    v = [f32(t) for t in args]
+    if not light_is_finite(v):
+        return ("error", "non_finite")
+    return ("choice", light_strategy_of(v)[0])
 
 
 def light_pdf(args):
@@ -238,6 +246,8 @@ def light_pdf(args):
     zero or non-finite direction or a ray that misses; r^2 / (A |cos|) by area; 1 / Omega
     by solid angle with a zero normal (no warp). Cases with a warp are the Rust tests'."""
     v = [f32(t) for t in args]
+    if not light_is_finite(v):
+        return ("error", "non_finite")
     strategy, omega = light_strategy_of(v[:15])
     d = v[15:18]
     zero = ("value", 0.0, Fraction(0))
