@@ -24,8 +24,8 @@
 //!   tan(b'/2)·tan(c/2)·cos α)`, solved for `b'`:
 //!   `b' = 2·atan2(sin(Ω'/2)·(1 + a·b), |a×b|·sin(α - Ω'/2))`. Both arguments are
 //!   non-negative (`α - Ω/2 = (α - β - γ + π)/2 > 0` for every spherical triangle), so
-//!   there is no `cos β'` to come out of `[-1, 1]` or NaN (pbrt-v4 issue 211), and the
-//!   result is clamped to the side `[0, |ac|]`;
+//!   there is no `cos β'` to come out of `[-1, 1]` or NaN (reported against pbrt-v4 as
+//!   mmp/pbrt-v4#211), and the result is clamped to the side `[0, |ac|]`;
 //! - every cross product and every point is formed from *differences* of nearby unit
 //!   vectors (`a × (b - a)`, `c' = a + (cos b' - 1)·a + sin b'·t`), which keeps tiny
 //!   triangles accurate instead of losing digits to cancellation;

@@ -272,6 +272,13 @@ fn assert_inverse(u: [f32; 2]) {
 /// `invert` is `⌊x·2^32⌋` of the `f64` inverse `x` that `invert_f32` rounds down to
 /// `f32`: within `2^8` above `sample_from_f32` of `invert_f32`.
 fn assert_fixed_inverse(t: &SphericalTriangle, w: [f32; 3]) {
+    // Two evaluations of the same inverse: Miri adds non-deterministic rounding errors to
+    // float operations, so at a direction on the seam of `[0, 1)` (where the inverse
+    // jumps from just below 1 to 0) the two may land on either side. Natively (the
+    // property tests, fuzzing, every target) they are the same computation.
+    if cfg!(miri) {
+        return;
+    }
     let (fixed, float) = (t.invert(w), t.invert_f32(w));
     let s = float.map(trisample::sample_from_f32);
     assert!(
